@@ -110,6 +110,7 @@ int main(int argc, char** argv) {
   try {
     const satforge::case_settings settings = satforge::load_case_file(case_path);
     if (*validate) {
+      settings.validate();
       std::cout << case_path << ": valid case '" << settings.name << "' with " << settings.analyses.size()
                 << (settings.analyses.size() == 1 ? " analysis" : " analyses") << "\n";
       return exit_ok;

@@ -94,6 +94,7 @@ void bind_cases(py::module_& m) {
       "validate_case",
       [](const std::string& path) {
         const case_settings settings = load_case_file(path);
+        settings.validate();
         return settings.name;
       },
       py::arg("path"),

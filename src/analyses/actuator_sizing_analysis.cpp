@@ -12,6 +12,8 @@
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
 
+#include "settings_checks.hpp"
+
 namespace satforge {
 namespace {
 
@@ -35,9 +37,8 @@ report_value given_or_dash(double x) { return x > 0.0 ? report_value(x) : report
 
 }  // namespace
 
-report_section run_actuator_sizing_analysis(const case_settings& settings, const actuator_sizing_settings& analysis,
-                                            analysis_context& context) {
-  (void)settings;
+report_section analysis_entry<actuator_sizing_settings>::run(const actuator_sizing_settings& analysis,
+                                                             analysis_context& context) {
   if (!context.torques) {
     throw invalid_input("actuator_sizing: no disturbance_torques result to size from: expected a disturbance_torques "
                         "analysis before actuator_sizing");
@@ -169,6 +170,53 @@ report_section run_actuator_sizing_analysis(const case_settings& settings, const
   section.notes.push_back("A torquer gives at most m B_min when normal to the field (eq. 17): the dipoles are sized for "
                           "the weakest field on the orbit.");
   return section;
+}
+
+using settings_checks::check;
+using settings_checks::fail;
+using settings_checks::quoted;
+namespace rules = case_rules;
+
+void analysis_entry<actuator_sizing_settings>::validate(const actuator_sizing_settings& s, const analysis_check& c) {
+  const input_location& at = c.where;
+  const std::string& key = c.key;
+  bool earlier = false;
+  for (std::size_t i = 0; i < c.index; ++i) {
+    earlier = earlier || std::holds_alternative<disturbance_torques_settings>(c.settings.analyses[i].parameters);
+  }
+  if (!earlier) {
+    fail(at, "analyses[" + std::to_string(c.index) + "]", "'actuator_sizing'",
+         "has no earlier disturbance_torques analysis to size from", "a disturbance_torques analysis earlier in analyses:");
+  }
+  for (const auto* list : {&s.wheel_torques, &s.magnetorquer_torques}) {
+    for (const std::string& name : *list) {
+      if (!rules::is_one_of(name, rules::torque_names)) {
+        fail(at, key, quoted(name), "is not a disturbance torque", rules::one_of(rules::torque_names));
+      }
+    }
+  }
+  if (s.wheel_axis < 0 || s.wheel_axis > 2) {
+    fail(at, key + ".wheel_axis", std::to_string(s.wheel_axis), "is not a body axis", "0 (x), 1 (y) or 2 (z)");
+  }
+  check(at, key + ".wheel_momentum", s.wheel_momentum, rules::momentum_capacity);
+  check(at, key + ".wheel_max_torque", s.wheel_max_torque, rules::optional_torque);
+  check(at, key + ".wheel_mass", s.wheel_mass, rules::optional_mass);
+  check(at, key + ".torque_margin", s.torque_margin, rules::margin);
+  check(at, key + ".momentum_margin", s.momentum_margin, rules::margin);
+  check(at, key + ".dipole_margin", s.dipole_margin, rules::margin);
+  check(at, key + ".unloading_time", s.unloading_time, rules::optional_time);
+  if (s.unloading_time == 0.0) check(at, key + ".unloading_orbits", s.unloading_orbits, rules::orbit_count);
+  check(at, key + ".field_min", s.field_min, rules::optional_field);
+  check(at, key + ".magnetorquer_dipole", s.magnetorquer_dipole, rules::optional_dipole);
+  check(at, key + ".magnetorquer_saturation_dipole", s.magnetorquer_saturation_dipole, rules::optional_dipole);
+  check(at, key + ".magnetorquer_mass", s.magnetorquer_mass, rules::optional_mass);
+  check(at, key + ".magnetorquers", s.magnetorquers, rules::torquer_count);
+  check(at, key + ".initial_rate", s.initial_rate, rules::rate);
+  check(at, key + ".final_rate", s.final_rate, rules::rate);
+  if (s.final_rate > s.initial_rate) {
+    fail(at, key + ".final_rate", rules::shown(s.final_rate, rules::rate),
+         "is above initial_rate " + rules::shown(s.initial_rate, rules::rate), "a final rate <= initial_rate");
+  }
 }
 
 }  // namespace satforge

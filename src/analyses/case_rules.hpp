@@ -144,9 +144,6 @@ inline constexpr std::array<std::string_view, 4> torque_names{"aerodynamic", "so
 inline constexpr std::array<std::string_view, 4> component_kinds{"solid_box", "box_shell", "point_mass", "cylinder_shell"};
 /// Body axes by name (actuator_sizing.wheel_axis).
 inline constexpr std::array<std::string_view, 3> body_axes{"x", "y", "z"};
-/// The analyses that use the spacecraft model (spacecraft: is accepted with any propagator when
-/// the case lists one of them).
-inline constexpr std::array<std::string_view, 2> torque_analyses{"disturbance_torques", "actuator_sizing"};
 
 /// Propagators a case may name.
 inline constexpr std::array<std::string_view, 4> propagators{"kepler", "numerical", "j2_secular", "sgp4"};
@@ -209,13 +206,6 @@ inline constexpr std::string_view jb2008_model = "jb2008";
 inline constexpr std::array<std::string_view, 3> shadows{"none", "cylindrical", "conical"};
 /// Third bodies (forces.third_body).
 inline constexpr std::array<std::string_view, 2> third_bodies{"sun", "moon"};
-/// Analyses a case may list.
-/// Analyses that read the environment's space weather whatever its atmosphere (the atomic-oxygen
-/// fluence from NRLMSISE-00's O density; the debris flux's F10.7 of the year before).
-inline constexpr std::array<std::string_view, 2> space_weather_analyses{"atomic_oxygen", "debris"};
-inline constexpr std::array<std::string_view, 11> analysis_types{
-    "propagate",     "disturbance_torques", "actuator_sizing", "design_sso", "design_rgt", "design_frozen",
-    "design_walker", "atomic_oxygen",       "meteoroids",      "debris",     "impacts"};
 // The environment analyses (atomic_oxygen, meteoroids, debris, impacts).
 inline constexpr value_range erosion_depth{0.0, true, infinity, false, 1e-2, "cm", "a depth > 0, e.g. 3.79e-3 cm"};
 inline constexpr value_range meteoroid_mass{0.0, true, infinity, false, 1e-3, "g", "a mass > 0, e.g. 1e-5 g"};

@@ -8,7 +8,8 @@
 #include <variant>
 
 #include "case_rules.hpp"
-#include "satforge/analyses/design_analysis.hpp"
+#include "settings_checks.hpp"
+#include "satforge/analyses/analysis_registry.hpp"
 #include "satforge/core/errors.hpp"
 
 namespace satforge {
@@ -16,20 +17,10 @@ namespace {
 
 namespace rules = case_rules;
 
-/// Throws "<where>: <key>: value <value> <problem>: expected <expected>".
-[[noreturn]] void fail(const input_location& where, const std::string& key, const std::string& value,
-                       const std::string& problem, std::string_view expected) {
-  throw invalid_input(where.describe() + ": " + key + ": value " + value + " " + problem + ": expected " +
-                      std::string(expected));
-}
-
-void check(const input_location& where, const std::string& key, double value, const rules::value_range& range) {
-  if (!range.contains(value)) fail(where, key, rules::shown(value, range), "is out of range", range.expected);
-}
-
-void check(const input_location& where, const std::string& key, const vec3& value, const rules::value_range& range) {
-  for (int i = 0; i < 3; ++i) check(where, key + "[" + std::to_string(i) + "]", value[i], range);
-}
+using settings_checks::check;
+using settings_checks::fail;
+using settings_checks::quoted;
+using settings_checks::require_positive;
 
 const char* form_name(orbit_settings::form kind) {
   switch (kind) {
@@ -114,7 +105,6 @@ void validate_orbit(const orbit_settings& o) {
 }
 
 /// "'x'" (a name as in messages).
-std::string quoted(const std::string& name) { return "'" + name + "'"; }
 
 void validate_propagation(const propagation_settings& p) {
   const input_location& at = p.where;
@@ -233,7 +223,7 @@ void validate_propagator_fit(const case_settings& c) {
     // The torque analyses use spacecraft.mass and drag_coefficient with any propagator; the
     // cannonball properties stay the numerical propagator's.
     bool torques = false;
-    for (const analysis_settings& a : c.analyses) torques = torques || rules::is_one_of(a.type, rules::torque_analyses);
+    for (const analysis_settings& a : c.analyses) torques = torques || analysis_info_of(a.parameters).uses_spacecraft_model;
     const spacecraft_settings d;
     const bool cannonball_default = c.spacecraft.drag_area == d.drag_area && c.spacecraft.srp_area == d.srp_area &&
                                     c.spacecraft.reflectivity_coefficient == d.reflectivity_coefficient;
@@ -277,116 +267,11 @@ void validate_propagator_fit(const case_settings& c) {
   }
 }
 
-/// Checks a positive finite value (an environment-analysis parameter).
-void require_positive(const input_location& at, const std::string& key, double x, std::string_view expected) {
-  if (!(x > 0.0 && std::isfinite(x))) fail(at, key, rules::number_text(x), "is not > 0", expected);
-}
-
-/// The parameters of the atomic_oxygen, meteoroids, debris and impacts analyses.
-void validate_environment_analysis(const analysis_settings& a, const std::string& key) {
-  if (const auto* ao = std::get_if<atomic_oxygen_analysis_settings>(&a.parameters)) {
-    require_positive(a.where, key + ".step", ao->step, "a time > 0, e.g. 60 s");
-    if ((ao->first_year == 0) != (ao->last_year == 0) || ao->last_year < ao->first_year) {
-      fail(a.where, key + ".years", std::to_string(ao->first_year) + "-" + std::to_string(ao->last_year),
-           "is not a range of years", "first-last with first <= last, e.g. 2005-2009");
-    }
-    if (ao->surface != "ram" && !rules::is_one_of(ao->surface, rules::local_frames)) {
-      fail(a.where, key + ".surface", "'" + ao->surface + "'", "is not a surface orientation",
-           "ram or a local frame (" + rules::one_of(rules::local_frames) + ")");
-    }
-    if (!(ao->normal.norm() > 0.0 && ao->normal.allFinite())) {
-      fail(a.where, key + ".normal", "[0, 0, 0]", "is not a direction", "a non-zero vector");
-    }
-    for (double d : ao->reference_depths) require_positive(a.where, key + ".reference_depths", d, "depths > 0");
-  } else if (const auto* m = std::get_if<meteoroids_analysis_settings>(&a.parameters)) {
-    require_positive(a.where, key + ".density", m->density, "a density > 0, e.g. 2.5 g/cm^3");
-    for (double x : m->masses) require_positive(a.where, key + ".masses", x, "masses > 0, e.g. 1e-6 g");
-  } else if (const auto* d = std::get_if<debris_analysis_settings>(&a.parameters)) {
-    require_positive(a.where, key + ".density", d->density, "a density > 0, e.g. 2.7 g/cm^3");
-    for (double x : d->diameters) require_positive(a.where, key + ".diameters", x, "diameters > 0, e.g. 0.01 cm");
-    if (!std::isnan(d->solar_flux) && !rules::solar_flux.contains(d->solar_flux)) {
-      fail(a.where, key + ".solar_flux", rules::number_text(d->solar_flux), "is out of range", rules::solar_flux.expected);
-    }
-  } else if (const auto* im = std::get_if<impacts_analysis_settings>(&a.parameters)) {
-    require_positive(a.where, key + ".impact_strength", im->impact_strength, "an energy > 0, e.g. 0.78 J");
-    require_positive(a.where, key + ".area", im->area, "an area > 0, e.g. 1 m^2");
-    require_positive(a.where, key + ".mission_duration", im->mission_duration, "a time > 0, e.g. 5 years");
-    if (im->wall_thickness < 0.0) fail(a.where, key + ".wall_thickness", rules::number_text(im->wall_thickness), "is negative", "a length >= 0");
-    for (const impact_particle_settings& p : im->particles) {
-      require_positive(a.where, key + ".particles.speed", p.speed, "a speed > 0, e.g. 10 km/s");
-      if (!(p.mass > 0.0) && !(p.diameter > 0.0 && p.density > 0.0)) {
-        fail(a.where, key + ".particles", "'" + p.name + "'", "has neither a mass nor a diameter and density",
-             "mass, or diameter and density");
-      }
-    }
-  }
-}
-
-void validate_torques(const disturbance_torques_settings& t, const input_location& at, const std::string& key) {
-  if (!rules::is_one_of(t.mode, rules::torque_modes)) {
-    fail(at, key + ".mode", quoted(t.mode), "is not a torque analysis mode", rules::one_of(rules::torque_modes));
-  }
-  check(at, key + ".density", t.density, rules::worst_density);
-  check(at, key + ".solar_pressure", t.solar_pressure, rules::solar_pressure);
-  check(at, key + ".velocity_direction", t.velocity_direction, rules::direction_component);
-  check(at, key + ".sun_direction", t.sun_direction, rules::direction_component);
-  check(at, key + ".drag_area", t.drag_area, rules::reference_area);
-  check(at, key + ".srp_area", t.srp_area, rules::reference_area);
-  check(at, key + ".gravity_gradient_angle", t.gravity_gradient_angle, rules::tilt_angle);
-  check(at, key + ".orbits", t.orbits, rules::orbit_count);
-  if (t.mode == "time_history" && t.orbits < 1.0) {
-    fail(at, key + ".orbits", rules::number_text(t.orbits), "is less than one orbit",
-         "at least 1 orbit for mode time_history (the statistics are over whole orbits)");
-  }
-  if (!rules::is_one_of(t.torque_arm, rules::torque_arms)) {
-    fail(at, key + ".torque_arm", quoted(t.torque_arm), "is not an arm convention", rules::one_of(rules::torque_arms));
-  }
-  check(at, key + ".step", t.step, rules::history_step);
-  for (const auto& [name, value] : t.compare) {
-    if (!rules::is_one_of(name, rules::torque_names)) {
-      fail(at, key + ".compare", quoted(name), "is not a disturbance torque", rules::one_of(rules::torque_names));
-    }
-    check(at, key + ".compare." + name, value, rules::compared_torque);
-  }
-}
-
-void validate_sizing(const actuator_sizing_settings& s, const input_location& at, const std::string& key) {
-  for (const auto* list : {&s.wheel_torques, &s.magnetorquer_torques}) {
-    for (const std::string& name : *list) {
-      if (!rules::is_one_of(name, rules::torque_names)) {
-        fail(at, key, quoted(name), "is not a disturbance torque", rules::one_of(rules::torque_names));
-      }
-    }
-  }
-  if (s.wheel_axis < 0 || s.wheel_axis > 2) {
-    fail(at, key + ".wheel_axis", std::to_string(s.wheel_axis), "is not a body axis", "0 (x), 1 (y) or 2 (z)");
-  }
-  check(at, key + ".wheel_momentum", s.wheel_momentum, rules::momentum_capacity);
-  check(at, key + ".wheel_max_torque", s.wheel_max_torque, rules::optional_torque);
-  check(at, key + ".wheel_mass", s.wheel_mass, rules::optional_mass);
-  check(at, key + ".torque_margin", s.torque_margin, rules::margin);
-  check(at, key + ".momentum_margin", s.momentum_margin, rules::margin);
-  check(at, key + ".dipole_margin", s.dipole_margin, rules::margin);
-  check(at, key + ".unloading_time", s.unloading_time, rules::optional_time);
-  if (s.unloading_time == 0.0) check(at, key + ".unloading_orbits", s.unloading_orbits, rules::orbit_count);
-  check(at, key + ".field_min", s.field_min, rules::optional_field);
-  check(at, key + ".magnetorquer_dipole", s.magnetorquer_dipole, rules::optional_dipole);
-  check(at, key + ".magnetorquer_saturation_dipole", s.magnetorquer_saturation_dipole, rules::optional_dipole);
-  check(at, key + ".magnetorquer_mass", s.magnetorquer_mass, rules::optional_mass);
-  check(at, key + ".magnetorquers", s.magnetorquers, rules::torquer_count);
-  check(at, key + ".initial_rate", s.initial_rate, rules::rate);
-  check(at, key + ".final_rate", s.final_rate, rules::rate);
-  if (s.final_rate > s.initial_rate) {
-    fail(at, key + ".final_rate", rules::shown(s.final_rate, rules::rate),
-         "is above initial_rate " + rules::shown(s.initial_rate, rules::rate), "a final rate <= initial_rate");
-  }
-}
-
 void validate_spacecraft_model(const case_settings& c) {
   const spacecraft_model_settings& m = c.spacecraft_model;
   const input_location& at = m.where;
   bool torques = false;
-  for (const analysis_settings& a : c.analyses) torques = torques || rules::is_one_of(a.type, rules::torque_analyses);
+  for (const analysis_settings& a : c.analyses) torques = torques || analysis_info_of(a.parameters).uses_spacecraft_model;
   if (torques && !m.has_body && m.panels.empty()) {
     fail(at, "spacecraft", "'(no body, no panels)'", "has no geometry for the torque analyses",
          "spacecraft.body or spacecraft.panels");
@@ -408,59 +293,6 @@ void validate_spacecraft_model(const case_settings& c) {
       fail(at, "spacecraft.mass", rules::shown(c.spacecraft.mass, rules::mass),
            "differs from the components' total " + rules::number_text(total) + " kg",
            "the sum of spacecraft.components[*].mass within 0.1 %");
-    }
-  }
-}
-
-void validate_analysis(const analysis_settings& a, std::size_t index, const std::vector<analysis_settings>& all) {
-  const std::string key = "analyses[" + std::to_string(index) + "]";
-  if (!rules::is_one_of(a.type, rules::analysis_types)) {
-    fail(a.where, key, "'" + a.type + "'", "is not a known analysis", rules::one_of(rules::analysis_types));
-  }
-  if (const auto* t = std::get_if<disturbance_torques_settings>(&a.parameters)) {
-    validate_torques(*t, a.where, key + ".disturbance_torques");
-    return;
-  }
-  if (const auto* s = std::get_if<actuator_sizing_settings>(&a.parameters)) {
-    bool earlier = false;
-    for (std::size_t i = 0; i < index; ++i) earlier = earlier || std::holds_alternative<disturbance_torques_settings>(all[i].parameters);
-    if (!earlier) {
-      fail(a.where, key, "'actuator_sizing'", "has no earlier disturbance_torques analysis to size from",
-           "a disturbance_torques analysis earlier in analyses:");
-    }
-    validate_sizing(*s, a.where, key + ".actuator_sizing");
-    return;
-  }
-  const auto* propagate = std::get_if<propagate_analysis_settings>(&a.parameters);
-  if (propagate == nullptr) {
-    std::visit(
-        [&](const auto& parameters) {
-          using parameters_type = std::decay_t<decltype(parameters)>;
-          if constexpr (std::is_same_v<parameters_type, design_sso_settings> ||
-                        std::is_same_v<parameters_type, design_rgt_settings> ||
-                        std::is_same_v<parameters_type, design_frozen_settings> ||
-                        std::is_same_v<parameters_type, design_walker_settings>) {
-            try {
-              validate_design(parameters, key + "." + a.type);
-            } catch (const invalid_input& e) {
-              throw invalid_input(a.where.describe() + ": " + e.what());
-            }
-          } else {
-            validate_environment_analysis(a, key + "." + a.type);
-          }
-        },
-        a.parameters);
-    return;
-  }
-  const auto& p = *propagate;
-  const std::string frames_key = key + "." + a.type + ".frames";
-  if (p.frames.empty()) fail(a.where, frames_key, "[]", "is empty", "at least one frame");
-  for (std::size_t i = 0; i < p.frames.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (p.frames[i] == p.frames[j]) {
-        fail(a.where, frames_key + "[" + std::to_string(i) + "]", std::string(to_string(p.frames[i])),
-             "repeats frames[" + std::to_string(j) + "]", "each frame at most once");
-      }
     }
   }
 }
@@ -569,14 +401,14 @@ void case_settings::validate() const {
   environment.validate();
   validate_propagator_fit(*this);
   if (analyses.empty()) fail(case_file, "analyses", "[]", "is empty", "at least one analysis, e.g. propagate");
-  for (std::size_t i = 0; i < analyses.size(); ++i) validate_analysis(analyses[i], i, analyses);
+  for (std::size_t i = 0; i < analyses.size(); ++i) validate_analysis(analyses[i], i, *this);
   if (environment.space_weather.kind == space_weather_settings::source::jb2008) {
     // JB2008's indices are no F10.7 and Ap: an analysis that reads those needs a CSSI source.
     for (std::size_t i = 0; i < analyses.size(); ++i) {
-      if (rules::is_one_of(analyses[i].type, rules::space_weather_analyses)) {
+      if (analysis_info_of(analyses[i].parameters).reads_f107_ap) {
         fail(environment.where, "environment.space_weather.jb2008", "{...}",
-             "is given with analyses[" + std::to_string(i) + "] " + analyses[i].type + ", which reads F10.7 and Ap",
-             "a CSSI source (default, a file, constant F10.7/Ap or monthly F10.7) for " + analyses[i].type);
+             "is given with analyses[" + std::to_string(i) + "] " + std::string(analyses[i].type()) + ", which reads F10.7 and Ap",
+             "a CSSI source (default, a file, constant F10.7/Ap or monthly F10.7) for " + std::string(analyses[i].type()));
       }
     }
   }

@@ -117,7 +117,6 @@ void validate_design(const design_walker_settings& s, const std::string& key) {
 }
 
 report_section run_design_sso(const design_sso_settings& s, const epoch& at) {
-  validate_design(s, "design_sso");
   report_section out;
   out.title = "Sun-synchronous orbit";
   brouwer_mean_elements m;
@@ -169,7 +168,6 @@ report_section run_design_sso(const design_sso_settings& s, const epoch& at) {
 }
 
 report_section run_design_rgt(const design_rgt_settings& s) {
-  validate_design(s, "design_rgt");
   rgt_inclination inc;
   inc.sun_synchronous = s.sun_synchronous;
   inc.inclination = s.sun_synchronous ? 0.0 : s.inclination;
@@ -206,7 +204,6 @@ report_section run_design_rgt(const design_rgt_settings& s) {
 }
 
 report_section run_design_frozen(const design_frozen_settings& s) {
-  validate_design(s, "design_frozen");
   const double a = constants::earth_radius + s.altitude;
   const double i = given(s.inclination) ? s.inclination : sun_synchronous_inclination(a, 0.0, earth);
   const frozen_orbit f = frozen_orbit_j2_j3(a, i, earth);
@@ -224,7 +221,6 @@ report_section run_design_frozen(const design_frozen_settings& s) {
 }
 
 report_section run_design_walker(const design_walker_settings& s) {
-  validate_design(s, "design_walker");
   walker_pattern w;
   w.inclination = given(s.inclination) ? s.inclination : 0.0;
   parse_walker_notation(s.pattern, w);
@@ -256,6 +252,36 @@ report_section run_design_walker(const design_walker_settings& s) {
   out.tables.push_back(std::move(table));
   out.notes.push_back("Elements are circular Brouwer-Lyddane MEAN elements (e = 0, argument of latitude = M).");
   return out;
+}
+
+namespace {
+
+/// validate_design with the analysis's location in front of its message.
+template <class Settings>
+void validate_design_at(const Settings& s, const analysis_check& c) {
+  try {
+    validate_design(s, c.key);
+  } catch (const invalid_input& e) {
+    throw invalid_input(c.where.describe() + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+void analysis_entry<design_sso_settings>::validate(const design_sso_settings& s, const analysis_check& c) { validate_design_at(s, c); }
+void analysis_entry<design_rgt_settings>::validate(const design_rgt_settings& s, const analysis_check& c) { validate_design_at(s, c); }
+void analysis_entry<design_frozen_settings>::validate(const design_frozen_settings& s, const analysis_check& c) { validate_design_at(s, c); }
+void analysis_entry<design_walker_settings>::validate(const design_walker_settings& s, const analysis_check& c) { validate_design_at(s, c); }
+
+report_section analysis_entry<design_sso_settings>::run(const design_sso_settings& s, analysis_context& context) {
+  return run_design_sso(s, context.settings().start);
+}
+report_section analysis_entry<design_rgt_settings>::run(const design_rgt_settings& s, analysis_context&) { return run_design_rgt(s); }
+report_section analysis_entry<design_frozen_settings>::run(const design_frozen_settings& s, analysis_context&) {
+  return run_design_frozen(s);
+}
+report_section analysis_entry<design_walker_settings>::run(const design_walker_settings& s, analysis_context&) {
+  return run_design_walker(s);
 }
 
 }  // namespace satforge

@@ -8,7 +8,8 @@
 #include <memory>
 
 #include "satforge/analyses/initial_state.hpp"
-#include "satforge/analyses/propagate_analysis.hpp"
+#include "satforge/analyses/case_trajectory.hpp"
+#include "settings_checks.hpp"
 #include "satforge/attitude/torque_statistics.hpp"
 #include "satforge/attitude/worst_case_torques.hpp"
 #include "../core/number_text.hpp"
@@ -43,9 +44,9 @@ std::string case_name(const std::string& line_name) {
   return s;
 }
 
-/// GCRF -> ITRF at each sample (zero EOP, interpolated: frames/earth_orientation_cache.hpp).
-std::vector<mat3> earth_rotations(const trajectory& orbit) {
-  earth_orientation_cache earth;
+/// GCRF -> ITRF at each sample with the case's EOP (interpolated: frames/earth_orientation_cache.hpp).
+std::vector<mat3> earth_rotations(const trajectory& orbit, const eop_table& eop) {
+  earth_orientation_cache earth(eop);
   std::vector<mat3> m;
   m.reserve(orbit.epochs.size());
   for (const epoch& t : orbit.epochs) m.push_back(earth.gcrf_to_itrf(t));
@@ -114,7 +115,7 @@ case_torque_spacecraft torque_spacecraft_of(const case_settings& settings) {
   return out;
 }
 
-std::pair<double, trajectory> torque_trajectory(const case_settings& settings, double orbits, double step) {
+torque_sampling torque_sampling_of(const case_settings& settings, double orbits, double step) {
   const cartesian_state initial = initial_state_gcrf(settings.orbit, settings.start);
   const keplerian_elements el = cartesian_to_keplerian(initial, settings.orbit.gm);
   if (!(el.eccentricity < 1.0)) {
@@ -122,33 +123,42 @@ std::pair<double, trajectory> torque_trajectory(const case_settings& settings, d
                         ": orbit: the torque analyses need a closed orbit (e < 1), but e = " + g4(el.eccentricity) +
                         ": expected an elliptical or circular orbit");
   }
-  const double period = orbital_period(el, settings.orbit.gm);
-  case_settings copy = settings;
-  copy.propagation.duration = orbits * period;
-  copy.propagation.step = std::min(step, copy.propagation.duration);
-  propagate_analysis_settings quiet;
-  quiet.geodetic = false;
-  quiet.elements = false;
-  analysis_context local;
-  run_propagate_analysis(copy, quiet, local);
-  return {period, std::move(local.orbit)};
+  torque_sampling out;
+  out.period = orbital_period(el, settings.orbit.gm);
+  const double duration = orbits * out.period;
+  out.times = output_grid(duration, std::min(step, duration));
+  return out;
 }
 
-report_section run_disturbance_torques_analysis(const case_settings& settings,
-                                                const disturbance_torques_settings& analysis,
-                                                analysis_context& context) {
+void analysis_entry<disturbance_torques_settings>::request(const disturbance_torques_settings& analysis,
+                                                           const case_settings& settings, std::vector<double>& times) {
+  const torque_sampling sampling = torque_sampling_of(settings, analysis.orbits, analysis.step);
+  times.insert(times.end(), sampling.times.begin(), sampling.times.end());
+}
+
+report_section analysis_entry<disturbance_torques_settings>::run(const disturbance_torques_settings& analysis,
+                                                                 analysis_context& context) {
+  const case_settings& settings = context.settings();
   const bool history = analysis.mode == "time_history";
   report_section section;
   section.title = history ? "Disturbance torques (time history)" : "Disturbance torques (worst case)";
   const case_torque_spacecraft sc = torque_spacecraft_of(settings);
   for (const std::string& a : analysis.assumptions) section.notes.push_back("Assumption (case): " + a);
   section.notes.insert(section.notes.end(), sc.notes.begin(), sc.notes.end());
-  const auto [period, orbit] = torque_trajectory(settings, analysis.orbits, analysis.step);
-  section.notes.push_back("Orbit: propagator " + settings.propagation.propagator + " over " + g4(analysis.orbits) +
-                          " orbits (period " + g4(period / 60.0) + " min) every " + g4(analysis.step) + " s, " +
-                          std::to_string(orbit.epochs.size()) + " samples.");
+  const torque_sampling sampling = torque_sampling_of(settings, analysis.orbits, analysis.step);
+  const double period = sampling.period;
+  std::string end_note;
+  const trajectory orbit = context.trajectory().sample(sampling.times, &end_note);
+  if (orbit.states_gcrf.size() < 2) {
+    throw invalid_input(context.analysis_key() + ": the case's trajectory ends before the torque samples (" + end_note +
+                        "): expected a trajectory over " + g4(analysis.orbits) + " orbits");
+  }
+  section.notes.push_back("Orbit: the case's trajectory, " + context.trajectory().description().summary + ", over " +
+                          g4(analysis.orbits) + " orbits (period " + g4(period / 60.0) + " min) every " +
+                          g4(analysis.step) + " s, " + std::to_string(orbit.epochs.size()) + " samples.");
+  if (!end_note.empty()) section.notes.push_back("The trajectory ends early: " + end_note + ".");
   auto igrf = std::make_shared<const igrf_model>(igrf_model::load_default());
-  const std::vector<mat3> to_itrf = earth_rotations(orbit);
+  const std::vector<mat3> to_itrf = earth_rotations(orbit, context.eop());
   const std::vector<double> b = field_along(*igrf, orbit, to_itrf);
   // The case's environment: the model and its space weather, by the one atmosphere factory.
   const auto [atmosphere_model, atmosphere_text] =
@@ -303,6 +313,41 @@ report_section run_disturbance_torques_analysis(const case_settings& settings,
   }
   context.torques = std::move(result);
   return section;
+}
+
+using settings_checks::check;
+using settings_checks::fail;
+using settings_checks::quoted;
+namespace rules = case_rules;
+
+void analysis_entry<disturbance_torques_settings>::validate(const disturbance_torques_settings& t, const analysis_check& c) {
+  const input_location& at = c.where;
+  const std::string& key = c.key;
+  if (!rules::is_one_of(t.mode, rules::torque_modes)) {
+    fail(at, key + ".mode", quoted(t.mode), "is not a torque analysis mode", rules::one_of(rules::torque_modes));
+  }
+  check(at, key + ".density", t.density, rules::worst_density);
+  check(at, key + ".solar_pressure", t.solar_pressure, rules::solar_pressure);
+  check(at, key + ".velocity_direction", t.velocity_direction, rules::direction_component);
+  check(at, key + ".sun_direction", t.sun_direction, rules::direction_component);
+  check(at, key + ".drag_area", t.drag_area, rules::reference_area);
+  check(at, key + ".srp_area", t.srp_area, rules::reference_area);
+  check(at, key + ".gravity_gradient_angle", t.gravity_gradient_angle, rules::tilt_angle);
+  check(at, key + ".orbits", t.orbits, rules::orbit_count);
+  if (t.mode == "time_history" && t.orbits < 1.0) {
+    fail(at, key + ".orbits", rules::number_text(t.orbits), "is less than one orbit",
+         "at least 1 orbit for mode time_history (the statistics are over whole orbits)");
+  }
+  if (!rules::is_one_of(t.torque_arm, rules::torque_arms)) {
+    fail(at, key + ".torque_arm", quoted(t.torque_arm), "is not an arm convention", rules::one_of(rules::torque_arms));
+  }
+  check(at, key + ".step", t.step, rules::history_step);
+  for (const auto& [name, value] : t.compare) {
+    if (!rules::is_one_of(name, rules::torque_names)) {
+      fail(at, key + ".compare", quoted(name), "is not a disturbance torque", rules::one_of(rules::torque_names));
+    }
+    check(at, key + ".compare." + name, value, rules::compared_torque);
+  }
 }
 
 }  // namespace satforge

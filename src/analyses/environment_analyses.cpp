@@ -7,6 +7,7 @@
 #include <string>
 
 #include "case_rules.hpp"
+#include "settings_checks.hpp"
 #include "satforge/analyses/initial_state.hpp"
 #include "satforge/atmosphere/atmosphere_factory.hpp"
 #include "satforge/core/constants.hpp"
@@ -18,7 +19,8 @@
 #include "satforge/environment/impacts.hpp"
 #include "satforge/environment/meteoroids.hpp"
 #include "satforge/frames/local_orbital.hpp"
-#include "satforge/propagation/kepler_propagator.hpp"
+#include "satforge/analyses/case_trajectory.hpp"
+#include "satforge/atmosphere/space_weather.hpp"
 
 namespace satforge {
 namespace {
@@ -56,17 +58,10 @@ orbit_summary summarise_orbit(const case_settings& settings) {
   return o;
 }
 
-report_section run_atomic_oxygen_analysis(const case_settings& settings, const analysis_settings& analysis,
-                                          const atomic_oxygen_analysis_settings& p,
-                                          const space_weather_provider& weather) {
-  const std::string key = analysis.where.describe() + ": " + analysis.type;
-  const erosion_material_table materials = erosion_material_table::load_default();
-  if (!materials.contains(p.material)) {
-    std::string names;
-    for (const auto& m : materials.materials()) names += (names.empty() ? "" : ", ") + m.key;
-    throw invalid_input(key + ".material: value '" + p.material + "' is not in " + materials.source() + ": expected one of " + names);
-  }
-  const erosion_material& material = materials.find(p.material);
+namespace {
+
+/// The exposure settings of the analysis (interval, step, thermal correction) for the case.
+atomic_oxygen_exposure_settings exposure_settings(const atomic_oxygen_analysis_settings& p, const case_settings& settings) {
   atomic_oxygen_exposure_settings s;
   if (p.first_year != 0) {
     s.start = epoch::from_calendar(p.first_year, 1, 1, 0, 0, 0.0, time_scale::utc);
@@ -77,15 +72,64 @@ report_section run_atomic_oxygen_analysis(const case_settings& settings, const a
   }
   s.step = std::min(p.step, s.duration);
   s.thermal = p.thermal;
+  return s;
+}
+
+}  // namespace
+
+void analysis_entry<atomic_oxygen_analysis_settings>::request(const atomic_oxygen_analysis_settings& p,
+                                                              const case_settings& settings, std::vector<double>& times) {
+  const atomic_oxygen_exposure_settings s = exposure_settings(p, settings);
+  const double offset = s.start - settings.start;
+  const std::size_t n = atomic_oxygen_sample_count(s);
+  times.reserve(times.size() + n);
+  for (std::size_t k = 0; k < n; ++k) times.push_back(offset + atomic_oxygen_sample_interval(s, k).midpoint());
+}
+
+report_section analysis_entry<atomic_oxygen_analysis_settings>::run(const atomic_oxygen_analysis_settings& p,
+                                                                    analysis_context& context) {
+  const case_settings& settings = context.settings();
+  const std::string key = context.analysis_key();
+  const erosion_material_table materials = erosion_material_table::load_default();
+  if (!materials.contains(p.material)) {
+    std::string names;
+    for (const auto& m : materials.materials()) names += (names.empty() ? "" : ", ") + m.key;
+    throw invalid_input(key + ".material: value '" + p.material + "' is not in " + materials.source() + ": expected one of " + names);
+  }
+  const erosion_material& material = materials.find(p.material);
+  atomic_oxygen_exposure_settings s = exposure_settings(p, settings);
   s.surface = p.surface == "ram" ? surface_orientation::ram_facing()
                                  : surface_orientation::fixed_in(parse_local_frame(p.surface), p.normal);
-  const cartesian_state initial = initial_state_gcrf(settings.orbit, settings.start);
   const double offset = s.start - settings.start;
-  const double gm = settings.orbit.gm;
+  if (offset < 0.0) {
+    throw invalid_input(key + ".years: the exposure starts " + s.start.to_iso8601(time_scale::utc, 0) +
+                        ", before the case epoch " + settings.start.to_iso8601(time_scale::utc, 0) +
+                        ": expected years from the case epoch's on (the trajectory starts there)");
+  }
+  const case_trajectory& path = context.trajectory();
+  // The exposure ends where the trajectory does (a stopping event, re-entry), on a whole step.
+  std::string truncated;
+  const std::size_t samples = atomic_oxygen_sample_count(s);
+  if (samples > 0 && offset + atomic_oxygen_sample_interval(s, samples - 1).midpoint() > path.end_time()) {
+    const double reached = std::max(0.0, path.end_time() - offset);
+    s.duration = std::floor(reached / s.step + 0.5) * s.step;  // the samples whose midpoint is reached
+    truncated = "The trajectory ends at " + (settings.start + path.end_time()).to_iso8601(time_scale::utc, 0) + " (" +
+                path.integrated().end_note + "): the exposure is counted until " +
+                (s.start + s.duration).to_iso8601(time_scale::utc, 0) + ".";
+    if (!(s.duration > 0.0)) throw invalid_input(key + ": " + truncated + " No exposure is left: expected a trajectory over the years");
+  }
   const std::shared_ptr<const nrlmsise00> model = detail::shipped_nrlmsise00();
   atomic_oxygen_exposure e;
   try {
-    e = integrate_atomic_oxygen(*model, weather, [&](double t) { return propagate_kepler(initial, offset + t, gm); }, s);
+    const auto orbit = [&](double t) {
+      const std::optional<cartesian_state> state = path.state_at(offset + t);
+      if (!state) {
+        throw invalid_input("the trajectory has no state at " + (s.start + t).to_iso8601(time_scale::utc, 3) +
+                            " (" + path.description().summary + ")");
+      }
+      return *state;
+    };
+    e = integrate_atomic_oxygen(*model, context.space_weather(), orbit, s, context.eop());
   } catch (const invalid_input& error) {
     throw invalid_input(key + ": " + error.what());
   }
@@ -156,15 +200,17 @@ report_section run_atomic_oxygen_analysis(const case_settings& settings, const a
                          erosion_depth(d.fluence, material.yield) / cm});
   }
   section.tables.push_back(std::move(days));
-  section.notes.push_back("The orbit is the case's initial orbit propagated with two-body motion (no drag decay), "
-                          "sampled every step; O number density and temperature from NRLMSISE-00 at the geodetic point "
-                          "with the day's F10.7 (previous day), 81-day centred F10.7 and daily Ap.");
+  section.notes.push_back(path.used_note());
+  if (!truncated.empty()) section.notes.push_back(truncated);
+  section.notes.push_back("Sampled every step; O number density and temperature from NRLMSISE-00 at the geodetic point "
+                          "with the day's F10.7 (previous day), 81-day centred F10.7 and daily Ap; ITRF with the case's "
+                          "Earth orientation parameters.");
   section.notes.push_back("Flux = n_O x (velocity relative to the co-rotating atmosphere) . normal: the ITRF velocity.");
   return section;
 }
 
-report_section run_meteoroids_analysis(const case_settings& settings, const meteoroids_analysis_settings& p) {
-  const orbit_summary o = summarise_orbit(settings);
+report_section analysis_entry<meteoroids_analysis_settings>::run(const meteoroids_analysis_settings& p, analysis_context& context) {
+  const orbit_summary o = summarise_orbit(context.settings());
   const meteoroid_environment env = meteoroid_environment_at(o.altitude, o.speed);
   report_section section;
   section.title = "Meteoroids (Grün 1985, ECSS-E-ST-10-04C)";
@@ -189,10 +235,9 @@ report_section run_meteoroids_analysis(const case_settings& settings, const mete
   return section;
 }
 
-report_section run_debris_analysis(const case_settings& settings, const analysis_settings& analysis,
-                                   const debris_analysis_settings& p, const space_weather_provider* weather,
-                                   analysis_context& context) {
-  const std::string key = analysis.where.describe() + ": " + analysis.type;
+report_section analysis_entry<debris_analysis_settings>::run(const debris_analysis_settings& p, analysis_context& context) {
+  const case_settings& settings = context.settings();
+  const std::string key = context.analysis_key();
   const orbit_summary o = summarise_orbit(settings);
   nasa91_inputs in;
   in.altitude = o.altitude;
@@ -204,15 +249,12 @@ report_section run_debris_analysis(const case_settings& settings, const analysis
     in.solar_flux = p.solar_flux;
   } else {
     const int previous = static_cast<int>(in.year) - 1;
-    if (weather == nullptr) {
-      throw invalid_input(key + ".solar_flux: no value and no space weather: expected solar_flux (the F10.7 of " +
-                          std::to_string(previous) + ") or an environment space-weather source");
-    }
+    const space_weather_provider& weather = context.space_weather();
     const int first = utc_day_mjd(epoch::from_calendar(previous, 1, 1, 12, 0, 0.0, time_scale::utc));
     const int end = utc_day_mjd(epoch::from_calendar(previous + 1, 1, 1, 12, 0, 0.0, time_scale::utc));
     double sum = 0.0;
     try {
-      for (int mjd = first; mjd < end; ++mjd) sum += weather->day(mjd).f107_obs;
+      for (int mjd = first; mjd < end; ++mjd) sum += weather.day(mjd).f107_obs;
     } catch (const invalid_input& e) {
       throw invalid_input(key + ".solar_flux: the space weather does not cover " + std::to_string(previous) + " (" + e.what() +
                           "): expected solar_flux, the mean F10.7 of " + std::to_string(previous));
@@ -255,9 +297,8 @@ report_section run_debris_analysis(const case_settings& settings, const analysis
   return section;
 }
 
-report_section run_impacts_analysis(const case_settings& settings, const impacts_analysis_settings& p,
-                                    const analysis_context& context) {
-  const orbit_summary o = summarise_orbit(settings);
+report_section analysis_entry<impacts_analysis_settings>::run(const impacts_analysis_settings& p, analysis_context& context) {
+  const orbit_summary o = summarise_orbit(context.settings());
   const meteoroid_environment env = meteoroid_environment_at(o.altitude, o.speed);
   report_section section;
   section.title = "Impacts";
@@ -311,6 +352,58 @@ report_section run_impacts_analysis(const case_settings& settings, const impacts
                             "C 5.1 km/s), threshold t = 1.8 P_inf (Christiansen 1993), normal impact.");
   }
   return section;
+}
+
+// --- validate(): the settings of each environment analysis -------------------------------------
+
+using settings_checks::fail;
+using settings_checks::require_positive;
+namespace rules = case_rules;
+
+void analysis_entry<atomic_oxygen_analysis_settings>::validate(const atomic_oxygen_analysis_settings& ao,
+                                                               const analysis_check& c) {
+  require_positive(c.where, c.key + ".step", ao.step, "a time > 0, e.g. 60 s");
+  if ((ao.first_year == 0) != (ao.last_year == 0) || ao.last_year < ao.first_year) {
+    fail(c.where, c.key + ".years", std::to_string(ao.first_year) + "-" + std::to_string(ao.last_year),
+         "is not a range of years", "first-last with first <= last, e.g. 2005-2009");
+  }
+  if (ao.surface != "ram" && !rules::is_one_of(ao.surface, rules::local_frames)) {
+    fail(c.where, c.key + ".surface", "'" + ao.surface + "'", "is not a surface orientation",
+         "ram or a local frame (" + rules::one_of(rules::local_frames) + ")");
+  }
+  if (!(ao.normal.norm() > 0.0 && ao.normal.allFinite())) {
+    fail(c.where, c.key + ".normal", "[0, 0, 0]", "is not a direction", "a non-zero vector");
+  }
+  for (double d : ao.reference_depths) require_positive(c.where, c.key + ".reference_depths", d, "depths > 0");
+}
+
+void analysis_entry<meteoroids_analysis_settings>::validate(const meteoroids_analysis_settings& m, const analysis_check& c) {
+  require_positive(c.where, c.key + ".density", m.density, "a density > 0, e.g. 2.5 g/cm^3");
+  for (double x : m.masses) require_positive(c.where, c.key + ".masses", x, "masses > 0, e.g. 1e-6 g");
+}
+
+void analysis_entry<debris_analysis_settings>::validate(const debris_analysis_settings& d, const analysis_check& c) {
+  require_positive(c.where, c.key + ".density", d.density, "a density > 0, e.g. 2.7 g/cm^3");
+  for (double x : d.diameters) require_positive(c.where, c.key + ".diameters", x, "diameters > 0, e.g. 0.01 cm");
+  if (!std::isnan(d.solar_flux) && !rules::solar_flux.contains(d.solar_flux)) {
+    fail(c.where, c.key + ".solar_flux", rules::number_text(d.solar_flux), "is out of range", rules::solar_flux.expected);
+  }
+}
+
+void analysis_entry<impacts_analysis_settings>::validate(const impacts_analysis_settings& im, const analysis_check& c) {
+  require_positive(c.where, c.key + ".impact_strength", im.impact_strength, "an energy > 0, e.g. 0.78 J");
+  require_positive(c.where, c.key + ".area", im.area, "an area > 0, e.g. 1 m^2");
+  require_positive(c.where, c.key + ".mission_duration", im.mission_duration, "a time > 0, e.g. 5 years");
+  if (im.wall_thickness < 0.0) {
+    fail(c.where, c.key + ".wall_thickness", rules::number_text(im.wall_thickness), "is negative", "a length >= 0");
+  }
+  for (const impact_particle_settings& p : im.particles) {
+    require_positive(c.where, c.key + ".particles.speed", p.speed, "a speed > 0, e.g. 10 km/s");
+    if (!(p.mass > 0.0) && !(p.diameter > 0.0 && p.density > 0.0)) {
+      fail(c.where, c.key + ".particles", "'" + p.name + "'", "has neither a mass nor a diameter and density",
+           "mass, or diameter and density");
+    }
+  }
 }
 
 }  // namespace satforge

@@ -4,36 +4,18 @@
 #include <algorithm>
 #include <cmath>
 
-#include "satforge/analyses/initial_state.hpp"
-#include "case_rules.hpp"
-#include "satforge/atmosphere/atmosphere_factory.hpp"
+#include "satforge/analyses/case_trajectory.hpp"
+#include "settings_checks.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
 #include "satforge/elements/keplerian.hpp"
 #include "satforge/frames/geodetic.hpp"
 #include "satforge/frames/transforms.hpp"
-#include "satforge/core/data_directory.hpp"
-#include "satforge/forces/force_factory.hpp"
-#include "satforge/propagation/j2_secular_propagator.hpp"
-#include "satforge/propagation/kepler_propagator.hpp"
-#include "satforge/propagation/numerical_propagator.hpp"
-#include "satforge/propagation/sgp4.hpp"
-#include "satforge/meanelements/mean_motion.hpp"
 
 namespace satforge {
 namespace {
 
 constexpr double km = 1e3;
-
-/// Output times [s from the case epoch]: 0, step, 2 step, ... and the duration itself.
-std::vector<double> output_grid(double duration, double step) {
-  std::vector<double> t;
-  const auto n = static_cast<std::size_t>(std::floor(duration / step + 1e-9));
-  t.reserve(n + 2);
-  for (std::size_t k = 0; k <= n; ++k) t.push_back(static_cast<double>(k) * step);
-  if (duration - t.back() > 1e-9 * step) t.push_back(duration);
-  return t;
-}
 
 /// EOP values at t (zero without a table).
 eop_values eop_at(const eop_table& eop, const epoch& t) { return eop.empty() ? eop_values{} : eop.at(t); }
@@ -54,147 +36,55 @@ report_table state_table(frame_id frame, const trajectory& orbit, const std::vec
   return table;
 }
 
-/// The EOP table a case asks for ("default", "none" or a path).
-eop_table case_eop(const propagation_settings& p) {
-  if (p.eop == "none") return {};
-  const std::string path = p.eop == "default" ? data_directory() + "/eop/EOP-All.csv" : p.eop;
-  try {
-    return eop_table::load(path);
-  } catch (const invalid_input& e) {
-    throw invalid_input(p.where.describe() + ": propagation.eop: value '" + p.eop + "': " + e.what());
+}  // namespace
+
+void analysis_entry<propagate_analysis_settings>::validate(const propagate_analysis_settings& p, const analysis_check& c) {
+  using settings_checks::fail;
+  const std::string frames_key = c.key + ".frames";
+  if (p.frames.empty()) fail(c.where, frames_key, "[]", "is empty", "at least one frame");
+  for (std::size_t i = 0; i < p.frames.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (p.frames[i] == p.frames[j]) {
+        fail(c.where, frames_key + "[" + std::to_string(i) + "]", std::string(to_string(p.frames[i])),
+             "repeats frames[" + std::to_string(j) + "]", "each frame at most once");
+      }
+    }
   }
 }
 
-}  // namespace
+void analysis_entry<propagate_analysis_settings>::request(const propagate_analysis_settings&, const case_settings& c,
+                                                          std::vector<double>& times) {
+  const std::vector<double> grid = output_grid(c.propagation.duration, c.propagation.step);
+  times.insert(times.end(), grid.begin(), grid.end());
+}
 
-report_section run_propagate_analysis(const case_settings& settings,
-                                      const propagate_analysis_settings& analysis,
-                                      analysis_context& context) {
+report_section analysis_entry<propagate_analysis_settings>::run(const propagate_analysis_settings& analysis,
+                                                               analysis_context& context) {
+  const case_settings& settings = context.settings();
   const propagation_settings& prop = settings.propagation;
   const double gm = settings.orbit.gm;
-  cartesian_state initial = initial_state_gcrf(settings.orbit, settings.start);
-  std::vector<double> times = output_grid(prop.duration, prop.step);
-  const eop_table eop = case_eop(prop);
+  const case_trajectory& path = context.trajectory();
+  const eop_table& eop = context.eop();
+  const propagator_description& described = path.description();
+  std::string end_note;
+  const trajectory orbit = path.sample(output_grid(prop.duration, prop.step), &end_note);
+  const std::vector<double>& times = orbit.times;
+  const cartesian_state initial = path.propagator().initial_state();
 
   report_section section;
-  trajectory orbit;
-  orbit.epochs.reserve(times.size());
-  orbit.states_gcrf.reserve(times.size());
-  if (prop.propagator == "kepler") {
-    section.title = "Propagation (kepler, two-body)";
-    section.scalars.push_back({"propagator", std::string("kepler (universal variables)"), "",
-                               "Vallado, Fundamentals of Astrodynamics 4th ed., Algorithm 8"});
-    for (double t : times) {
-      orbit.epochs.push_back(settings.start + t);
-      orbit.states_gcrf.push_back(propagate_kepler(initial, t, gm));
-    }
-    section.notes.push_back("Two-body motion only: no perturbations (propagator: numerical adds them).");
-  } else if (prop.propagator == "j2_secular") {
-    section.title = "Propagation (j2_secular, mean elements)";
-    section.scalars.push_back({"propagator", std::string("secular J2 drift of mean elements"), "",
-                               "Vallado 4th ed. eq. 9-41"});
-    const j2_secular_propagator j2(cartesian_to_keplerian(initial, gm), gm);
-    for (double t : times) {
-      orbit.epochs.push_back(settings.start + t);
-      orbit.states_gcrf.push_back(j2.state_at(t));
-    }
-    section.scalars.push_back({"RAAN drift", j2.rates().raan / deg * 86400.0, "deg/day", "secular, J2"});
-    section.scalars.push_back({"argument of periapsis drift", j2.rates().argument_of_periapsis / deg * 86400.0, "deg/day", "secular, J2"});
-    section.notes.push_back("The initial orbit is taken as MEAN elements; the states are those of the mean elements.");
-  } else if (prop.propagator == "numerical") {
-    section.title = "Propagation (numerical)";
-    const environment_settings& env = settings.environment;
-    if (settings.forces.drag.enabled && atmosphere_uses_space_weather(env.atmosphere.model)) {
-      // A date outside the space weather is reported before propagating, naming the date and the file.
-      try {
-        check_space_weather_covers(*make_space_weather(env.space_weather), settings.start, settings.start + prop.duration);
-      } catch (const invalid_input& e) {
-        throw invalid_input(env.where.describe() + ": environment.space_weather: " + e.what() +
-                            ": expected space weather covering the propagation (" +
-                            settings.start.to_iso8601(time_scale::utc, 0) + " to " +
-                            (settings.start + prop.duration).to_iso8601(time_scale::utc, 0) +
-                            " and 3 days before), fallback_to_predictions: true, or constant or monthly indices");
-      }
-    }
-    if (settings.forces.drag.enabled && env.atmosphere.model == case_rules::jb2008_model) {
-      // The same for JB2008's own indices: SOLFSMY.TXT up to 5 days back (Y10), DTCFILE.TXT hourly.
-      const epoch end = settings.start + prop.duration;
-      try {
-        check_jb2008_covers(make_jb2008_atmosphere(env.space_weather), settings.start, end);
-      } catch (const invalid_input& e) {
-        throw invalid_input(env.where.describe() + ": environment.space_weather: " + e.what() +
-                            ": expected readable SOLFSMY.TXT and DTCFILE.TXT covering the propagation (" +
-                            settings.start.to_iso8601(time_scale::utc, 0) + " to " + end.to_iso8601(time_scale::utc, 0) +
-                            " and 5 days before), other files ({jb2008: {solfsmy: <path>, dtcfile: <path>}}) or "
-                            "constant indices ({jb2008: {constant: {...}}})");
-      }
-    }
-    const built_force_model model = make_force_model(settings.forces, settings.spacecraft, env.atmosphere, env.space_weather);
-    numerical_propagator_settings ns;
-    ns.form = prop.equations == "cowell"  ? equations_form::cowell
-              : prop.equations == "encke" ? equations_form::encke
-                                          : equations_form::modified_equinoctial;
-    ns.position_tolerance = prop.position_tolerance;
-    ns.central_gm = model.central_gm;
-    numerical_propagator<force_model_set> propagator(model.forces, ns, make_environment(eop));
-    const numerical_propagation_result r = propagator.propagate(settings.start, initial, settings.spacecraft.mass, times);
-    for (std::size_t k = 0; k < r.times.size(); ++k) {
-      orbit.epochs.push_back(settings.start + r.times[k]);
-      orbit.states_gcrf.push_back(r.states_gcrf[k]);
-    }
-    section.scalars.push_back({"propagator", std::string("numerical, CVODE Adams, ") +
-                               (ns.form == equations_form::cowell  ? "Cowell"
-                                : ns.form == equations_form::encke ? "Encke"
-                                                                   : "modified equinoctial elements"), "",
-                               "SUNDIALS CVODE 6.4; Walker et al. 1985 for the equinoctial form"});
-    section.scalars.push_back({"position tolerance", ns.position_tolerance, "m", ""});
-    section.scalars.push_back({"integrator steps", static_cast<double>(r.statistics.steps), "", ""});
-    section.scalars.push_back({"right-hand-side evaluations", static_cast<double>(r.statistics.rhs_evaluations), "", ""});
-    section.scalars.push_back({"final mass", r.final_mass, "kg", ""});
-    for (const std::string& line : model.description) section.notes.push_back("Force model: " + line + ".");
-  } else if (prop.propagator == "sgp4") {
-    const tle& set = settings.orbit.tle_set;
-    const sgp4_gravity_model gravity = parse_sgp4_gravity_model(prop.sgp4_constants);
-    const sgp4_opsmode mode = prop.sgp4_opsmode == "afspc" ? sgp4_opsmode::afspc : sgp4_opsmode::improved;
-    const sgp4_propagator sgp4(to_sgp4_elements(set), gravity, mode);
-    section.title = "Propagation (sgp4, TLE mean elements)";
-    section.scalars.push_back({"propagator", std::string(sgp4.model().deep_space ? "SDP4 (deep space)" : "SGP4 (near Earth)") +
-                                                 ", constants " + prop.sgp4_constants + ", opsmode " + prop.sgp4_opsmode,
-                               "", "Hoots & Roehrich, Spacetrack Report #3; Vallado et al., AIAA 2006-6753"});
-    section.scalars.push_back({"TLE", settings.orbit.tle_source, "", ""});
-    section.scalars.push_back({"catalogue number", static_cast<double>(set.catalog_number), "", ""});
-    if (!set.name.empty()) section.scalars.push_back({"satellite name", set.name, "", ""});
-    section.scalars.push_back({"element epoch", sgp4.element_epoch().to_iso8601(time_scale::utc, 6), "", "UTC"});
-    section.scalars.push_back({"mean motion (Kozai)", set.mean_motion_rev_day, "rev/day", "TLE"});
-    const double n_brouwer = brouwer_from_kozai_mean_motion(set.mean_motion_rev_day * 2.0 * pi / 86400.0, set.eccentricity,
-                                                            set.inclination_deg * deg, sgp4_mean_motion_gravity(gravity));
-    section.scalars.push_back({"mean motion (Brouwer)", n_brouwer * 86400.0 / (2.0 * pi), "rev/day", "Spacetrack Report #3 sec. 6"});
-    section.scalars.push_back({"B*", set.bstar, "1/Earth radii", "TLE"});
-    std::size_t k = 0;
-    for (; k < times.size(); ++k) {
-      const epoch at = settings.start + times[k];
-      const sgp4_frame_state s = sgp4.state_at(at, frame_id::gcrf, eop_at(eop, at));
-      if (s.status != sgp4_status::ok) {
-        section.notes.push_back("SGP4 stopped at " + at.to_iso8601(time_scale::utc, 3) + " (t = " +
-                                std::to_string(times[k]) + " s): " + std::string(to_string(s.status)) +
-                                " (error code " + std::to_string(static_cast<int>(s.status)) +
-                                "); the tables end at the last valid time.");
-        break;
-      }
-      orbit.epochs.push_back(at);
-      orbit.states_gcrf.push_back(s.state);
-    }
-    times.resize(k);
-    if (orbit.states_gcrf.empty()) {
-      throw invalid_input(settings.orbit.where.describe() + ": orbit.tle: SGP4 cannot evaluate the element set at the start " +
-                          settings.start.to_iso8601(time_scale::utc, 3) + "; expected a start epoch where it is in orbit");
-    }
-    initial = orbit.states_gcrf.front();  // the state of the chosen constants and mode
-    section.notes.push_back("SGP4 states are TEME, converted to GCRF through PEF and ITRF (GMST 1982, polar motion; "
-                            "AIAA 2006-6753 appendix C) with the case's Earth orientation parameters.");
-  } else {
-    throw invalid_input(prop.where.describe() + ": propagation.propagator: value '" + prop.propagator +
-                        "' is not available: expected kepler, numerical, j2_secular or sgp4");
+  section.title = "Propagation (" + described.title + ")";
+  section.scalars = described.scalars;
+  section.notes = described.notes;
+  if (!path.propagator().analytic()) {
+    const propagated_samples& run = path.integrated();
+    section.scalars.push_back({"integrator steps", static_cast<double>(run.statistics.steps), "", ""});
+    section.scalars.push_back({"right-hand-side evaluations", static_cast<double>(run.statistics.rhs_evaluations), "", ""});
+    section.scalars.push_back({"final mass", run.final_mass, "kg", ""});
+  }
+  if (!end_note.empty()) section.notes.push_back(end_note + "; the tables end at the last valid time.");
+  if (orbit.states_gcrf.empty()) {
+    throw invalid_input(settings.orbit.where.describe() + ": orbit: the propagation has no state at the start " +
+                        settings.start.to_iso8601(time_scale::utc, 3) + " (" + end_note + ")");
   }
   section.scalars.push_back({"start epoch", settings.start.to_iso8601(time_scale::utc, 3), "", ""});
   section.scalars.push_back({"duration", prop.duration, "s", ""});
@@ -265,7 +155,6 @@ report_section run_propagate_analysis(const case_settings& settings,
     }
     section.tables.push_back(std::move(elements));
   }
-  context.orbit = std::move(orbit);
   return section;
 }
 

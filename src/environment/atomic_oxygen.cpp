@@ -120,11 +120,10 @@ atomic_oxygen_exposure integrate_atomic_oxygen(const nrlmsise00& model, const sp
   std::vector<period_sums> days;
   int prepared_mjd = -1;
   nrlmsise00_prepared prepared;
-  const auto steps = static_cast<std::size_t>(std::ceil(settings.duration / settings.step - 1e-9));
+  const std::size_t steps = atomic_oxygen_sample_count(settings);
   for (std::size_t k = 0; k < steps; ++k) {
-    const double t0 = static_cast<double>(k) * settings.step;
-    const double t1 = std::min(settings.duration, t0 + settings.step);
-    const double dt = t1 - t0, tm = 0.5 * (t0 + t1);
+    const atomic_oxygen_interval interval = atomic_oxygen_sample_interval(settings, k);
+    const double dt = interval.t1 - interval.t0, tm = interval.midpoint();
     const epoch t = settings.start + tm;
     const cartesian_state s_gcrf = orbit(tm);
     mat3 m;

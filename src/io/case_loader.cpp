@@ -14,6 +14,7 @@
 
 #include "../analyses/case_rules.hpp"
 #include "did_you_mean.hpp"
+#include "satforge/analyses/analysis_registry.hpp"
 #include "satforge/analyses/design_analysis.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/io/local_time.hpp"
@@ -79,8 +80,8 @@ class case_reader {
     const bool numerical = m_out.propagation.propagator == rules::numerical_propagator;
     // The torque analyses use the spacecraft too: with them, spacecraft: goes with any
     // propagator (its cannonball keys still only with numerical; read_spacecraft checks them).
-    m_torques = lists_torque_analysis(top.find("analyses"));
-    m_space_weather_analysis = lists_analysis_of(top.find("analyses"), rules::space_weather_analyses);
+    m_torques = lists_analysis_where(top.find("analyses"), &analysis_info::uses_spacecraft_model);
+    m_space_weather_analysis = lists_analysis_where(top.find("analyses"), &analysis_info::reads_f107_ap);
     for (std::string_view section : {"spacecraft", "forces"}) {
       if (section == "spacecraft" && m_torques) continue;
       if (auto given = top.find(section); given && !numerical) {
@@ -504,22 +505,26 @@ class case_reader {
   }
 
   /// Whether `analyses` lists a torque analysis (a scalar name or a one-key map).
-  static bool lists_torque_analysis(const std::optional<yaml_value>& analyses) {
-    return lists_analysis_of(analyses, rules::torque_analyses);
-  }
-
-  /// Whether `analyses` lists one of `names` (a scalar name or a one-key map).
-  template <std::size_t N>
-  static bool lists_analysis_of(const std::optional<yaml_value>& analyses,
-                                const std::array<std::string_view, N>& names) {
+  /// Whether `analyses` lists an analysis whose registry row has `flag` (a scalar name or a one-key map).
+  static bool lists_analysis_where(const std::optional<yaml_value>& analyses, bool analysis_info::*flag) {
     if (!analyses || !analyses->node().IsSequence()) return false;
     for (const YAML::Node& item : analyses->node()) {
       std::string name;
       if (item.IsScalar()) name = item.Scalar();
       else if (item.IsMap() && item.size() == 1 && item.begin()->first.IsScalar()) name = item.begin()->first.Scalar();
-      if (rules::is_one_of(name, names)) return true;
+      const std::optional<std::size_t> index = analysis_index(name);
+      if (index && analysis_table()[*index].*flag) return true;
     }
     return false;
+  }
+
+  /// The names of the analyses whose registry row has `flag`, e.g. "atomic_oxygen, debris".
+  static std::string analyses_where(bool analysis_info::*flag) {
+    std::vector<std::string_view> names;
+    for (const analysis_info& a : analysis_table()) {
+      if (a.*flag) names.push_back(a.name);
+    }
+    return io_detail::join_names(names);
   }
 
   /// spacecraft.mass against the sum of the components: the mass defaults to the sum, and a
@@ -836,8 +841,7 @@ class case_reader {
         }
         w->fail("value '" + w->written() + "' is given for atmosphere " + d.model + ", which uses no space weather",
                 "space_weather only with atmosphere: " + io_detail::join_names(users) + ", or with an analysis that " +
-                    "reads it: " + io_detail::join_names(std::vector<std::string_view>(
-                                       rules::space_weather_analyses.begin(), rules::space_weather_analyses.end())) +
+                    "reads it: " + analyses_where(&analysis_info::reads_f107_ap) +
                     (w->node().IsMap() && w->node()["jb2008"] ? "; {jb2008: ...} only with atmosphere: jb2008" : ""));
       }
       read_space_weather(*w);
@@ -995,8 +999,7 @@ class case_reader {
     }
     if (m_space_weather_analysis) {
       v.fail("value '" + v.written() + "' is given with an analysis that reads F10.7 and Ap from space_weather (" +
-                 io_detail::join_names(std::vector<std::string_view>(rules::space_weather_analyses.begin(),
-                                                                     rules::space_weather_analyses.end())) + ")",
+                 analyses_where(&analysis_info::reads_f107_ap) + ")",
              "a CSSI source (default, a file, {constant: {f107, f107a, ap}} or {monthly_f107: ...}); JB2008 then "
              "reads the shipped SOLFSMY.TXT and DTCFILE.TXT");
     }
@@ -1089,13 +1092,15 @@ class case_reader {
     constexpr std::string_view expected = "a non-empty list of analyses, e.g. [propagate]";
     const std::vector<yaml_value> items = v.as_list(expected);
     if (items.empty()) v.fail("value '" + v.written() + "' is empty", expected);
-    const std::vector<std::string_view> types = to_vector(rules::analysis_types);
+    std::vector<std::string_view> types;
+    for (const analysis_info& info : analysis_table()) types.push_back(info.name);
     for (const yaml_value& item : items) {
       analysis_settings a;
       a.where = item.location();
       std::optional<yaml_value> parameters;
+      std::string type;
       if (item.node().IsScalar()) {
-        a.type = read_name(item, types, "a known analysis");
+        type = read_name(item, types, "a known analysis");
       } else {
         const std::string item_expected = "an analysis name, or a map with one key (the analysis name) whose value is "
                                           "a map of parameters, e.g. 'propagate: {frames: [gcrf]}'";
@@ -1104,48 +1109,45 @@ class case_reader {
         if (m.entries().size() != 1) {
           item.fail("value '" + item.written() + "' has " + std::to_string(m.entries().size()) + " keys", item_expected);
         }
-        a.type = m.name(0);
+        type = m.name(0);
         parameters = m.entries().front();
       }
-      const std::string parameters_key = item.key() + "." + a.type;
+      const std::string parameters_key = item.key() + "." + type;
       m_analysis_item = &item;
-      if (a.type == "design_sso") {
-        a.parameters = read_design_sso(parameters, parameters_key);
-      } else if (a.type == "design_rgt") {
-        a.parameters = read_design_rgt(parameters, parameters_key);
-      } else if (a.type == "design_frozen") {
-        a.parameters = read_design_frozen(parameters, parameters_key);
-      } else if (a.type == "design_walker") {
-        a.parameters = read_design_walker(parameters, parameters_key);
-      } else if (a.type == "atomic_oxygen") {
-        a.parameters = read_atomic_oxygen(parameters, parameters_key);
-      } else if (a.type == "meteoroids") {
-        a.parameters = read_meteoroids(parameters, parameters_key);
-      } else if (a.type == "debris") {
-        a.parameters = read_debris(parameters, parameters_key);
-      } else if (a.type == "impacts") {
-        a.parameters = read_impacts(parameters, parameters_key);
-      } else if (a.type == "disturbance_torques") {
-        if (!m_out.spacecraft_model.has_body && m_out.spacecraft_model.panels.empty()) {
-          item.fail("analysis disturbance_torques needs the spacecraft's geometry, but the case gives none",
-                    "spacecraft.body: {box: [x, y, z]} or spacecraft.panels");
-        }
-        a.parameters = read_disturbance_torques(parameters, parameters_key);
-      } else if (a.type == "actuator_sizing") {
+      a.parameters = default_analysis_parameters(*analysis_index(type));
+      if (analysis_info_of(a.parameters).uses_spacecraft_model && !m_out.spacecraft_model.has_body &&
+          m_out.spacecraft_model.panels.empty() && std::holds_alternative<disturbance_torques_settings>(a.parameters)) {
+        item.fail("analysis disturbance_torques needs the spacecraft's geometry, but the case gives none",
+                  "spacecraft.body: {box: [x, y, z]} or spacecraft.panels");
+      }
+      if (std::holds_alternative<actuator_sizing_settings>(a.parameters)) {
         bool after_torques = false;
-        for (const analysis_settings& earlier : m_out.analyses) after_torques = after_torques || earlier.type == "disturbance_torques";
+        for (const analysis_settings& earlier : m_out.analyses) {
+          after_torques = after_torques || std::holds_alternative<disturbance_torques_settings>(earlier.parameters);
+        }
         if (!after_torques) {
           item.fail("analysis actuator_sizing sizes the actuators from the torques of an earlier analysis, but none is "
                     "listed before it",
                     "a disturbance_torques analysis earlier in analyses:");
         }
-        a.parameters = read_actuator_sizing(parameters, parameters_key);
-      } else {
-        a.parameters = read_propagate(parameters, parameters_key);
       }
+      // One reader per analysis settings type: a missing overload fails to compile.
+      std::visit([&](auto& settings) { read_parameters(settings, parameters, parameters_key); }, a.parameters);
       m_out.analyses.push_back(std::move(a));
     }
   }
+
+  void read_parameters(design_sso_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_design_sso(v, k); }
+  void read_parameters(design_rgt_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_design_rgt(v, k); }
+  void read_parameters(design_frozen_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_design_frozen(v, k); }
+  void read_parameters(design_walker_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_design_walker(v, k); }
+  void read_parameters(atomic_oxygen_analysis_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_atomic_oxygen(v, k); }
+  void read_parameters(meteoroids_analysis_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_meteoroids(v, k); }
+  void read_parameters(debris_analysis_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_debris(v, k); }
+  void read_parameters(impacts_analysis_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_impacts(v, k); }
+  void read_parameters(disturbance_torques_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_disturbance_torques(v, k); }
+  void read_parameters(actuator_sizing_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_actuator_sizing(v, k); }
+  void read_parameters(propagate_analysis_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_propagate(v, k); }
 
   /// A list of quantities of one dimension (each as in as_quantity).
   static std::vector<double> read_quantities(const yaml_value& v, dimension dim, std::string_view unit,
@@ -1686,7 +1688,6 @@ case_settings load_case_text(const std::string& yaml_text, const std::string& di
     throw invalid_input(display_name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                         ": YAML error: " + e.msg);
   }
-  settings.validate();
   return settings;
 }
 

@@ -3,15 +3,17 @@
 /// magnetorquers, momentum unloading and B-dot detumbling from the torques of the latest
 /// disturbance_torques analysis (cases/README.md, "actuator_sizing"), with a table in the form of
 /// Table 4 of the IAC 2004 microsatellite paper.
-#include "satforge/analyses/case_settings.hpp"
-#include "satforge/analyses/report.hpp"
-#include "satforge/analyses/run_case.hpp"
+#include "satforge/analyses/analysis_entry.hpp"
 
 namespace satforge {
 
-/// Runs the sizing. Throws invalid_input (at the analysis) when no disturbance_torques result is
-/// in `context`.
-report_section run_actuator_sizing_analysis(const case_settings& settings, const actuator_sizing_settings& analysis,
-                                            analysis_context& context);
+/// Registry entry of `actuator_sizing`. run() throws invalid_input when no disturbance_torques
+/// result is in the context.
+template <>
+struct analysis_entry<actuator_sizing_settings> {
+  static constexpr analysis_info info{"actuator_sizing", false, true};
+  static void validate(const actuator_sizing_settings& s, const analysis_check& check);
+  static report_section run(const actuator_sizing_settings& s, analysis_context& context);
+};
 
 }  // namespace satforge

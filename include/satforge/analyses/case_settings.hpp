@@ -4,6 +4,7 @@
 /// All values are SI (m, s, rad, kg) whatever units the case file used.
 #include <limits>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -212,7 +213,9 @@ struct actuator_sizing_settings {
   double final_rate = 0.1 * deg;      ///< detumbling: final rate [rad/s]
 };
 
-/// Parameters of one analysis (one alternative per analysis type).
+/// Parameters of one analysis: one alternative per analysis, and so the registry of the analyses
+/// (analysis_registry.hpp): adding an analysis adds its settings type here, an analysis_entry
+/// beside its runner and a reader in src/io/ (docs/adding-an-analysis.md).
 using analysis_parameters =
     std::variant<propagate_analysis_settings, disturbance_torques_settings, actuator_sizing_settings,
                  design_sso_settings, design_rgt_settings, design_frozen_settings, design_walker_settings,
@@ -221,9 +224,10 @@ using analysis_parameters =
 
 /// One entry of the case's `analyses:` list.
 struct analysis_settings {
-  std::string type;               ///< the analysis name as written, e.g. "propagate"
   analysis_parameters parameters;
   input_location where;
+  /// The analysis name, e.g. "propagate" (the registry's name of the parameters' type).
+  std::string_view type() const;
 };
 
 /// The spacecraft's geometry, mass components and residual dipole (the `spacecraft:` keys the

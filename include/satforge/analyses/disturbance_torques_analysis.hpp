@@ -5,9 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "satforge/analyses/case_settings.hpp"
-#include "satforge/analyses/report.hpp"
-#include "satforge/analyses/run_case.hpp"
+#include "satforge/analyses/analysis_entry.hpp"
 #include "satforge/attitude/torque_history.hpp"
 
 namespace satforge {
@@ -25,16 +23,25 @@ struct case_torque_spacecraft {
 /// location) when neither components nor a body give the mass distribution.
 case_torque_spacecraft torque_spacecraft_of(const case_settings& settings);
 
-/// The orbit the torques are evaluated on: the case's orbit and propagator over `orbits` periods
-/// (osculating at the epoch) every `step` [s]; the first element of the pair is the period [s].
-std::pair<double, trajectory> torque_trajectory(const case_settings& settings, double orbits, double step);
+/// Where the torque analyses sample the case's trajectory: `orbits` periods (osculating at the
+/// epoch, `period` [s]) every `step` [s]. Throws invalid_input for an open orbit.
+struct torque_sampling {
+  double period = 0.0;
+  std::vector<double> times;  ///< [s since the case epoch]
+};
+torque_sampling torque_sampling_of(const case_settings& settings, double orbits, double step);
 
-/// Runs the analysis, stores its result in context.torques and returns the report section:
-/// worst_case - per torque the force, area, centre of pressure, arm, torque and assumptions, the
-/// IGRF field range on the orbit; time_history - per torque and axis the maximum, RMS, secular
-/// torque and momentum per orbit and cyclic momentum, and the history as a table.
-report_section run_disturbance_torques_analysis(const case_settings& settings,
-                                                const disturbance_torques_settings& analysis,
-                                                analysis_context& context);
+/// Registry entry of `disturbance_torques`. run() stores its result in context.torques and
+/// returns the report section: worst_case - per torque the force, area, centre of pressure, arm,
+/// torque and assumptions, the IGRF field range on the orbit; time_history - per torque and axis
+/// the maximum, RMS, secular torque and momentum per orbit and cyclic momentum, and the history as
+/// a table.
+template <>
+struct analysis_entry<disturbance_torques_settings> {
+  static constexpr analysis_info info{"disturbance_torques", true, true};
+  static void validate(const disturbance_torques_settings& s, const analysis_check& check);
+  static report_section run(const disturbance_torques_settings& s, analysis_context& context);
+  static void request(const disturbance_torques_settings& s, const case_settings& c, std::vector<double>& times);
+};
 
 }  // namespace satforge

@@ -3,10 +3,9 @@
 /// (fluence and erosion depth per day and year), `meteoroids` (Grün flux at the orbit), `debris`
 /// (NASA-91 flux at the orbit) and `impacts` (energy check, expected impacts, probability of
 /// none, ballistic limit). The schema is cases/README.md.
-#include "satforge/analyses/case_settings.hpp"
-#include "satforge/analyses/report.hpp"
-#include "satforge/analyses/run_case.hpp"
-#include "satforge/atmosphere/space_weather.hpp"
+#include <vector>
+
+#include "satforge/analyses/analysis_entry.hpp"
 
 namespace satforge {
 
@@ -20,30 +19,47 @@ struct orbit_summary {
 };
 orbit_summary summarise_orbit(const case_settings& settings);
 
-/// Atomic-oxygen exposure of one surface: the case's initial orbit propagated as a fixed
-/// two-body orbit (drag decay is not modelled, as in SPENVIS's atomic-oxygen tool) over the
-/// analysis years (or the case's propagation span), NRLMSISE-00 with `weather`
-/// (environment/atomic_oxygen.hpp, integrate_atomic_oxygen). Throws invalid_input naming the
-/// analysis for an unknown material and what the provider throws for days it lacks.
-report_section run_atomic_oxygen_analysis(const case_settings& settings, const analysis_settings& analysis,
-                                          const atomic_oxygen_analysis_settings& parameters,
-                                          const space_weather_provider& weather);
+/// Atomic-oxygen exposure of one surface along the case's trajectory (its propagator and Earth
+/// orientation: a numerical propagation with drag decays, and the exposure ends where the
+/// trajectory does) over the analysis years (or the case's propagation span), NRLMSISE-00 with
+/// the case's space weather (environment/atomic_oxygen.hpp, integrate_atomic_oxygen). Throws
+/// invalid_input naming the analysis for an unknown material and what the provider throws for
+/// days it lacks.
+template <>
+struct analysis_entry<atomic_oxygen_analysis_settings> {
+  static constexpr analysis_info info{"atomic_oxygen", true, false, true};
+  static void validate(const atomic_oxygen_analysis_settings& s, const analysis_check& check);
+  static report_section run(const atomic_oxygen_analysis_settings& s, analysis_context& context);
+  static void request(const atomic_oxygen_analysis_settings& s, const case_settings& c, std::vector<double>& times);
+};
 
 /// Grün meteoroid flux at the orbit's altitude on a randomly oriented plate, with focusing,
 /// shielding and the spacecraft-motion factor (environment/meteoroids.hpp).
-report_section run_meteoroids_analysis(const case_settings& settings, const meteoroids_analysis_settings& parameters);
+template <>
+struct analysis_entry<meteoroids_analysis_settings> {
+  static constexpr analysis_info info{"meteoroids"};
+  static void validate(const meteoroids_analysis_settings& s, const analysis_check& check);
+  static report_section run(const meteoroids_analysis_settings& s, analysis_context& context);
+};
 
-/// NASA-91 debris flux at the orbit (environment/debris.hpp); S from the parameters or the mean
-/// daily F10.7 of `weather` over year - 1 (nullptr: S must be given). Stores the model inputs in
-/// `context` for a later `impacts` analysis.
-report_section run_debris_analysis(const case_settings& settings, const analysis_settings& analysis,
-                                   const debris_analysis_settings& parameters, const space_weather_provider* weather,
-                                   analysis_context& context);
+/// NASA-91 debris flux at the orbit (environment/debris.hpp); S from the settings or the mean
+/// daily F10.7 of the case's space weather over year - 1. Stores the model inputs in the context
+/// for a later `impacts` analysis.
+template <>
+struct analysis_entry<debris_analysis_settings> {
+  static constexpr analysis_info info{"debris", false, false, true};
+  static void validate(const debris_analysis_settings& s, const analysis_check& check);
+  static report_section run(const debris_analysis_settings& s, analysis_context& context);
+};
 
 /// Kinetic-energy checks, expected impacts over the mission (meteoroid flux above the mass;
 /// debris flux above the diameter when a `debris` analysis ran before), Poisson probability of
 /// no impact and the Cour-Palais ballistic limit of an aluminium wall (environment/impacts.hpp).
-report_section run_impacts_analysis(const case_settings& settings, const impacts_analysis_settings& parameters,
-                                    const analysis_context& context);
+template <>
+struct analysis_entry<impacts_analysis_settings> {
+  static constexpr analysis_info info{"impacts"};
+  static void validate(const impacts_analysis_settings& s, const analysis_check& check);
+  static report_section run(const impacts_analysis_settings& s, analysis_context& context);
+};
 
 }  // namespace satforge

@@ -1,18 +1,23 @@
 #pragma once
-/// @file propagate_analysis.hpp  The `propagate` analysis: the orbit on the output grid, as
-/// state tables in the chosen frames, geodetic coordinates and osculating elements.
-#include "satforge/analyses/case_settings.hpp"
-#include "satforge/analyses/report.hpp"
-#include "satforge/analyses/run_case.hpp"
+/// @file propagate_analysis.hpp  The `propagate` analysis: the case's trajectory on the output
+/// grid, as state tables in the chosen frames, geodetic coordinates and osculating elements.
+#include <string_view>
+#include <vector>
+
+#include "satforge/analyses/analysis_entry.hpp"
 
 namespace satforge {
 
-/// Propagates the case's orbit with the case's propagator (now: the universal-variable Kepler
-/// propagator) over [0, duration] every `step` (the last row at `duration` exactly), stores the
-/// trajectory in `context` and returns the report section: initial elements and derived
-/// quantities, conservation of energy and angular momentum along the grid, and the tables.
-report_section run_propagate_analysis(const case_settings& settings,
-                                      const propagate_analysis_settings& analysis,
-                                      analysis_context& context);
+/// Registry entry of `propagate`. run(): the case's trajectory over [0, duration] every `step`
+/// (the last row at `duration` exactly), the propagator's description, initial elements and
+/// derived quantities, conservation of energy and angular momentum along the grid (Kepler), the
+/// events that occurred (numerical) and the tables.
+template <>
+struct analysis_entry<propagate_analysis_settings> {
+  static constexpr analysis_info info{"propagate", true};
+  static void validate(const propagate_analysis_settings& s, const analysis_check& check);
+  static report_section run(const propagate_analysis_settings& s, analysis_context& context);
+  static void request(const propagate_analysis_settings& s, const case_settings& c, std::vector<double>& times);
+};
 
 }  // namespace satforge

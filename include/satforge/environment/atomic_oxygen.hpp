@@ -18,6 +18,8 @@
 /// local orbital frame (frames/local_orbital.hpp: e.g. LVLH/RSW +S for the along-track face of
 /// a circular orbit), or a caller-supplied function of the instant and the GCRF state giving the
 /// normal in GCRF (the hook for an attitude profile).
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -68,6 +70,20 @@ struct atomic_oxygen_exposure_settings {
   /// Keep every sample (time, altitude, density, flux) in the result (memory: 5 doubles each).
   bool keep_samples = false;
 };
+
+/// The k-th sampling interval [t0, t1] [s from settings.start] of integrate_atomic_oxygen (the
+/// sample is at the midpoint), and how many there are: ceil(duration / step).
+struct atomic_oxygen_interval {
+  double t0 = 0.0, t1 = 0.0;
+  double midpoint() const { return 0.5 * (t0 + t1); }
+};
+inline std::size_t atomic_oxygen_sample_count(const atomic_oxygen_exposure_settings& s) {
+  return static_cast<std::size_t>(std::ceil(s.duration / s.step - 1e-9));
+}
+inline atomic_oxygen_interval atomic_oxygen_sample_interval(const atomic_oxygen_exposure_settings& s, std::size_t k) {
+  const double t0 = static_cast<double>(k) * s.step;
+  return {t0, std::min(s.duration, t0 + s.step)};
+}
 
 /// The fluence of one calendar period (UTC day or year).
 struct atomic_oxygen_period {

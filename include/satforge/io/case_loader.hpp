@@ -1,7 +1,8 @@
 #pragma once
 /// @file case_loader.hpp  Reads a case file (YAML, schema in cases/README.md) into
 /// case_settings: every value converted to SI, every default that was applied recorded in
-/// case_settings::defaults_applied, and the result checked by case_settings::validate().
+/// case_settings::defaults_applied. The loader reads; the one check of the settings is
+/// case_settings::validate(), which run_case() runs (and `satforge validate`).
 ///
 /// Errors are satforge::invalid_input with one message of the form
 /// `<file>:<line>:<column>: <dotted.key>: <problem>: expected <what>`, for example

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "satforge/analyses/environment_analyses.hpp"
+#include "satforge/analyses/analysis_registry.hpp"
 #include "satforge/analyses/run_case.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
@@ -35,7 +36,7 @@ case_settings environment_case() {
 
 void add(case_settings& c, const std::string& type, analysis_parameters p) {
   analysis_settings a;
-  a.type = type;
+  REQUIRE(analysis_name(p) == type);  // the registry names the settings type
   a.parameters = std::move(p);
   c.analyses.push_back(std::move(a));
 }
@@ -110,4 +111,46 @@ TEST_CASE("environment analysis settings are validated, run-time errors name the
   CHECK(std::get<double>(find_scalar(run_case(c).sections[0], "solar activity S").value) == Approx(100.0).epsilon(1e-12));
   c.orbit.inclination = 0.0;  // below the NASA-91 table without the clamp
   CHECK_THROWS_WITH(run_case(c), Catch::Contains("debris") && Catch::Contains("clamp_low_inclination"));
+}
+
+TEST_CASE("atomic_oxygen reads the case's one trajectory: numerical with drag decays, point mass equals Kepler",
+          "[analyses][environment][trajectory]") {
+  // A low orbit over two days so that drag matters: 250 km, a 100 kg, 1 m^2 cannonball (m/(Cd A)
+  // = 45 kg/m^2). The atomic-oxygen exposure is integrated along whatever trajectory the case's
+  // propagator gives.
+  case_settings c = environment_case();
+  c.orbit.altitude = 250e3;
+  c.propagation.duration = 2 * 86400.0;
+  c.propagation.step = 600.0;
+  atomic_oxygen_analysis_settings ao;
+  ao.step = 60.0;
+  add(c, "atomic_oxygen", ao);
+  const auto fluence = [](const report& r) { return std::get<double>(find_scalar(r.sections.at(0), "total fluence").value); };
+
+  const report kepler = run_case(c);
+  CHECK_THAT(kepler.sections.at(0).notes.at(0), Catch::Contains("kepler (two-body"));
+
+  // Point mass only (numerical, no perturbation): the same orbit as Kepler, so the same fluence.
+  // Expected: equal within the integrator's error: at the position tolerance 1e-5 m the two
+  // trajectories agree to millimetres after two days, far inside the density's 40 km scale height
+  // (measured: 6e-13 relative in the fluence).
+  case_settings point_mass = c;
+  point_mass.propagation.propagator = "numerical";
+  point_mass.forces.gravity.model = "point_mass";
+  const report two_body_numerical = run_case(point_mass);
+  CHECK_THAT(two_body_numerical.sections.at(0).notes.at(0), Catch::Contains("numerical (CVODE Adams"));
+  CHECK(fluence(two_body_numerical) == Approx(fluence(kepler)).epsilon(1e-9));
+
+  // With drag the orbit decays (about -6 km/day at 250 km for this ballistic coefficient:
+  // da/dt = -rho v a Cd A / m (circular orbit, King-Hele, Satellite Orbits in an Atmosphere, 1987,
+  // eq. 2.31 in this form) at rho ~ 6e-11 kg/m^3), so the satellite sees denser oxygen: the
+  // fluence grows, by far more than the 1e-9 agreement above (measured: +9.1 %).
+  case_settings drag = point_mass;
+  drag.forces.drag.enabled = true;
+  drag.spacecraft.mass = 100.0;
+  drag.spacecraft.drag_area = 1.0;
+  drag.spacecraft.drag_coefficient = 2.2;
+  const report decaying = run_case(drag);
+  CHECK(fluence(decaying) > fluence(kepler) * 1.03);
+  CHECK_THAT(decaying.sections.at(0).notes.at(0), Catch::Contains("numerical (CVODE Adams"));
 }

@@ -22,7 +22,6 @@ case_settings demo_case() {
   c.propagation.duration = 3 * 3600.0 + 30.0;  // not a multiple of the step: last row at the end
   c.propagation.step = 600.0;
   analysis_settings a;
-  a.type = "propagate";
   a.parameters = propagate_analysis_settings{{frame_id::gcrf, frame_id::itrf}, true, true};
   c.analyses.push_back(a);
   return c;

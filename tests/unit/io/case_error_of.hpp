@@ -9,10 +9,11 @@
 
 namespace satforge::test {
 
-/// The invalid_input message of loading `yaml` as "x.yaml"; fails the test if it loads.
+/// The invalid_input message of loading `yaml` as "x.yaml" and checking it (validate(), as
+/// run_case and `satforge validate` do); fails the test if it loads and passes.
 inline std::string error_of(const std::string& yaml) {
   try {
-    load_case_text(yaml, "x.yaml");
+    load_case_text(yaml, "x.yaml").validate();
   } catch (const invalid_input& e) {
     return e.what();
   }

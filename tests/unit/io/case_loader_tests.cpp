@@ -80,7 +80,7 @@ TEST_CASE("case loader: a complete Keplerian case in SI", "[io][case]") {
   CHECK(s.propagation.where.line == 14);
   CHECK(s.propagation.eop == "default");
   REQUIRE(s.analyses.size() == 1);
-  CHECK(s.analyses[0].type == "propagate");
+  CHECK(s.analyses[0].type() == "propagate");
   CHECK(s.analyses[0].where.line == 20);
   CHECK(s.analyses[0].where.key == "analyses[0]");
   const auto& p = std::get<propagate_analysis_settings>(s.analyses[0].parameters);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "satforge/analyses/analysis_registry.hpp"
 #include "satforge/analyses/case_settings.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
@@ -23,7 +24,9 @@ case_settings valid_case() {
   s.orbit.semi_major_axis = 7000e3;
   s.orbit.eccentricity = 0.01;
   s.orbit.inclination = 98 * deg;
-  s.analyses.push_back({"propagate", propagate_analysis_settings{}, {}});
+  analysis_settings propagate;
+  propagate.parameters = propagate_analysis_settings{};
+  s.analyses.push_back(propagate);
   return s;
 }
 
@@ -115,8 +118,13 @@ TEST_CASE("validate: names, lists and frames", "[io][validate]") {
   s.analyses.clear();
   CHECK_THAT(error_of(s), Contains("analyses: value [] is empty"));
   s = valid_case();
-  s.analyses[0].type = "torques";
-  CHECK_THAT(error_of(s), Contains("analyses[0]: value 'torques' is not a known analysis"));
+  // An analysis's name is that of its settings type (the registry): an unknown name cannot be
+  // built in code, only written in a case file (the loader tests), and every name maps back.
+  CHECK_FALSE(analysis_index("torques").has_value());
+  for (std::size_t i = 0; i < analysis_count; ++i) {
+    CHECK(analysis_name(default_analysis_parameters(i)) == analysis_table()[i].name);
+    CHECK(analysis_index(analysis_table()[i].name) == i);
+  }
   s = valid_case();
   std::get<propagate_analysis_settings>(s.analyses[0].parameters).frames = {frame_id::gcrf, frame_id::itrf, frame_id::gcrf};
   CHECK_THAT(error_of(s), Contains("analyses[0].propagate.frames[2]: value gcrf repeats frames[0]"));
