@@ -45,15 +45,23 @@ if(SATFORGE_BUILD_APPS)
   set_tests_properties(cli PROPERTIES ENVIRONMENT
     "SATFORGE_CLI=$<TARGET_FILE:satforge_cli>;${satforge_pytest_env}")
 
-  # Every case in cases/ validates and runs (regression).
+  # Every case in cases/ validates and runs, and its report files match its committed golden
+  # (tests/golden/README.md): case-golden:<name> reads the output of case-run:<name> (a fixture).
   file(GLOB case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.yaml)
   foreach(case_file IN LISTS case_files)
     get_filename_component(case_name ${case_file} NAME_WE)
+    set(case_output ${CMAKE_CURRENT_BINARY_DIR}/case-output/${case_name})
     add_test(NAME case-validate:${case_name} COMMAND satforge_cli validate ${case_file})
     add_test(NAME case-run:${case_name}
-      COMMAND satforge_cli run ${case_file} --out ${CMAKE_CURRENT_BINARY_DIR}/case-output/${case_name} --format all --force)
+      COMMAND satforge_cli run ${case_file} --out ${case_output} --format all --force)
     set_tests_properties(case-validate:${case_name} case-run:${case_name} PROPERTIES
       ENVIRONMENT "SATFORGE_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+    add_test(NAME case-golden:${case_name}
+      COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden/compare_summary.py
+              --case ${case_name} --output ${case_output} --source-dir ${PROJECT_SOURCE_DIR})
+    set_tests_properties(case-run:${case_name} PROPERTIES FIXTURES_SETUP case-output:${case_name})
+    set_tests_properties(case-golden:${case_name} PROPERTIES FIXTURES_REQUIRED case-output:${case_name}
+      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
 
