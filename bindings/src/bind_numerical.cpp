@@ -112,7 +112,7 @@ void bind_numerical(py::module_& m) {
         ns.position_tolerance = position_tolerance;
         ns.central_gm = model.central_gm;
         const eop_table eop = eop_choice == "none" ? eop_table{}
-                              : eop_table::load(eop_choice == "default" ? data_directory() + "/eop/EOP-All.csv" : eop_choice);
+                              : eop_table::load(eop_choice == "default" ? data_path("eop/EOP-All.csv") : eop_choice);
         const environment_provider env = make_environment(eop);
         std::vector<orbit_event> detectors;
         for (const py::handle& e : events) detectors.push_back(event_from(e, eop));

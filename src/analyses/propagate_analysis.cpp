@@ -57,7 +57,7 @@ report_table state_table(frame_id frame, const trajectory& orbit, const std::vec
 /// The EOP table a case asks for ("default", "none" or a path).
 eop_table case_eop(const propagation_settings& p) {
   if (p.eop == "none") return {};
-  const std::string path = p.eop == "default" ? data_directory() + "/eop/EOP-All.csv" : p.eop;
+  const std::string path = p.eop == "default" ? data_path("eop/EOP-All.csv") : p.eop;
   try {
     return eop_table::load(path);
   } catch (const invalid_input& e) {

@@ -22,7 +22,7 @@ std::shared_ptr<const nrlmsise00> shipped_nrlmsise00() {
   // Loaded once per data folder (the model is immutable and thread-safe: every user shares it).
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const nrlmsise00>> loaded;
-  const std::string folder = data_directory() + "/nrlmsise00";
+  const std::string folder = data_path("nrlmsise00");
   const std::lock_guard<std::mutex> lock(mutex);
   auto& model = loaded[folder];
   if (!model) model = std::make_shared<const nrlmsise00>(folder);
@@ -62,7 +62,7 @@ void unknown_atmosphere(const std::string& model) {
 namespace {
 
 std::string file_path(const space_weather_settings& s) {
-  return s.file == "default" ? data_directory() + "/space_weather/SW-All.csv" : s.file;
+  return s.file == "default" ? data_path("space_weather/SW-All.csv") : s.file;
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ double harris_priester_exponent_for_inclination(double inclination) {
 }
 
 std::string harris_priester_atmosphere::default_table_path() {
-  return data_directory() + "/atmosphere/harris_priester_mg2000.csv";
+  return data_path("atmosphere/harris_priester_mg2000.csv");
 }
 
 std::vector<harris_priester_row> harris_priester_atmosphere::load_table(const std::string& path) {

@@ -14,8 +14,8 @@
 
 namespace satforge {
 
-std::string jb2008_atmosphere::default_solar_path() { return data_directory() + "/space_weather/SOLFSMY.TXT"; }
-std::string jb2008_atmosphere::default_dtc_path() { return data_directory() + "/space_weather/DTCFILE.TXT"; }
+std::string jb2008_atmosphere::default_solar_path() { return data_path("space_weather/SOLFSMY.TXT"); }
+std::string jb2008_atmosphere::default_dtc_path() { return data_path("space_weather/DTCFILE.TXT"); }
 
 jb2008_atmosphere jb2008_atmosphere::load_default(eop_table eop) {
   using tables = std::pair<std::shared_ptr<const jb2008_solar_table>, std::shared_ptr<const jb2008_dtc_table>>;

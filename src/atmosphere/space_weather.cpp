@@ -292,7 +292,7 @@ space_weather_table space_weather_table::load(const std::string& path) {
 }
 
 space_weather_table space_weather_table::load_default() {
-  return load(data_directory() + "/space_weather/SW-All.csv");
+  return load(data_path("space_weather/SW-All.csv"));
 }
 
 const space_weather_record* space_weather_table::find_daily(int mjd) const {

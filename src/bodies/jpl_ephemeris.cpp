@@ -208,7 +208,7 @@ jpl_ephemeris jpl_ephemeris::load(const std::string& path) {
   return jpl_ephemeris(std::move(d));
 }
 
-std::string jpl_ephemeris::default_path() { return data_directory() + "/ephemeris/de421_2000_2050.bsp"; }
+std::string jpl_ephemeris::default_path() { return data_path("ephemeris/de421_2000_2050.bsp"); }
 
 jpl_ephemeris jpl_ephemeris::load_default() { return load(default_path()); }
 

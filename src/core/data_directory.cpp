@@ -29,6 +29,8 @@ std::string data_directory() {
   return SATFORGE_INSTALL_DATA_DIR;
 }
 
+std::string data_path(std::string_view relative) { return data_directory() + "/" + std::string(relative); }
+
 void set_data_directory(const std::string& folder) {
   std::string f = folder;
   while (f.size() > 1 && (f.back() == '/' || f.back() == '\\')) f.pop_back();

@@ -77,7 +77,7 @@ erosion_material_table erosion_material_table::load(const std::string& path) {
 }
 
 erosion_material_table erosion_material_table::load_default() {
-  return load(data_directory() + "/environment/erosion_yields.csv");
+  return load(data_path("environment/erosion_yields.csv"));
 }
 
 bool erosion_material_table::contains(const std::string& key) const {

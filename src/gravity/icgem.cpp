@@ -4,13 +4,13 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "satforge/core/data_directory.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/input_location.hpp"
 #include "satforge/gravity/gravity_coefficients.hpp"
@@ -244,24 +244,10 @@ std::string gravity_model_path(const std::string& model) {
   else
     throw invalid_input("gravity model '" + model + "' is not shipped; known models: egm96, jgm3 " +
                         "(or read any ICGEM .gfc file with read_icgem)");
-  std::vector<std::string> dirs;
-  if (const char* env = std::getenv("SATFORGE_DATA_DIR"); env != nullptr && *env != '\0')
-    dirs.emplace_back(env);
-#ifdef SATFORGE_BUILD_DATA_DIR
-  dirs.emplace_back(SATFORGE_BUILD_DATA_DIR);
-#endif
-#ifdef SATFORGE_INSTALL_DATA_DIR
-  dirs.emplace_back(SATFORGE_INSTALL_DATA_DIR);
-#endif
-  std::string tried;
-  for (const std::string& dir : dirs) {
-    const std::string path = dir + "/" + file;
-    if (std::ifstream(path).good()) return path;
-    tried += (tried.empty() ? "" : ", ") + path;
-  }
-  throw invalid_input("gravity model '" + model + "': file not found (tried " +
-                      (tried.empty() ? std::string("no data directory") : tried) +
-                      "); set SATFORGE_DATA_DIR to the folder holding gravity/");
+  const std::string path = data_path(file);
+  if (std::ifstream(path).good()) return path;
+  throw invalid_input("gravity model '" + model + "': file not found: " + path +
+                      " (the data directory is set with set_data_directory() or SATFORGE_DATA_DIR)");
 }
 
 gravity_coefficients load_gravity_model(const std::string& model, int max_degree, int max_order) {

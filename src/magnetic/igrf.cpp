@@ -226,7 +226,7 @@ igrf_model igrf_model::load(const std::string& path) {
   return model;
 }
 
-igrf_model igrf_model::load_default() { return load(data_directory() + "/magnetic/IGRF14.shc"); }
+igrf_model igrf_model::load_default() { return load(data_path("magnetic/IGRF14.shc")); }
 
 double igrf_model::g(int n, int m, double year) const {
   return at_year(year).g(n, m);

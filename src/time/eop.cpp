@@ -202,7 +202,7 @@ eop_table eop_table::load(const std::string& path) {
   return eop_table(std::move(rows), path);
 }
 
-eop_table eop_table::load_default() { return load(data_directory() + "/eop/EOP-All.csv"); }
+eop_table eop_table::load_default() { return load(data_path("eop/EOP-All.csv")); }
 
 double eop_table::first_mjd() const {
   if (m_rows.empty()) throw invalid_input("EOP table is empty: it has no first MJD");

@@ -78,10 +78,10 @@ struct gravity_coefficients {
 gravity_coefficients read_icgem(const std::string& path, int max_degree = -1, int max_order = -1);
 
 /// Path of a gravity model shipped in data/gravity/: "egm96" (EGM96.gfc, degree 120) or "jgm3"
-/// (JGM3.gfc, degree 70), case-insensitive ("JGM-3" accepted). The data directory is
-/// $SATFORGE_DATA_DIR if set, else the source tree's data/ when it exists (build tree), else the
-/// installed share/satforge. Throws invalid_input for an unknown model name (listing the known
-/// ones) or when the file is not found.
+/// (JGM3.gfc, degree 70), case-insensitive ("JGM-3" accepted), in data_path("gravity/...")
+/// (core/data_directory.hpp: set_data_directory(), else $SATFORGE_DATA_DIR, else the build or
+/// install tree). Throws invalid_input for an unknown model name (listing the known ones) or
+/// when the file is not there (naming the path).
 std::string gravity_model_path(const std::string& model);
 
 /// read_icgem(gravity_model_path(model), max_degree, max_order).

@@ -3,11 +3,17 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "satforge/atmosphere/jb2008_atmosphere.hpp"
+#include "satforge/bodies/jpl_ephemeris.hpp"
+#include "satforge/core/data_directory.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/gravity/gravity_coefficients.hpp"
+#include "satforge/magnetic/igrf.hpp"
+#include "satforge/time/eop.hpp"
 
 using namespace satforge;
 
@@ -147,4 +153,27 @@ TEST_CASE("shipped models by name", "[gravity][icgem]") {
   CHECK(load_gravity_model("jgm-3").max_degree == 70);
   CHECK(gravity_model_path("egm96").find("gravity/EGM96.gfc") != std::string::npos);
   CHECK_THROWS_AS(gravity_model_path("egm2008"), invalid_input);
+}
+
+TEST_CASE("the shipped models are found through data_directory(): set_data_directory() wins", "[gravity][data]") {
+  // ctest sets SATFORGE_DATA_DIR; the override must still be what the gravity lookup reads.
+  const std::string folder = std::string(P_tmpdir) + "/satforge_test_data_directory";
+  std::filesystem::create_directories(folder + "/gravity");
+  std::filesystem::copy_file(data_dir + "JGM3.gfc", folder + "/gravity/JGM3.gfc",
+                             std::filesystem::copy_options::overwrite_existing);
+  set_data_directory(folder);
+  CHECK(gravity_model_path("jgm3") == folder + "/gravity/JGM3.gfc");
+  CHECK(load_gravity_model("jgm3", 4, 4).model_name == read_icgem(data_dir + "JGM3.gfc", 4, 4).model_name);
+  // No EGM96 in that folder: the error names the path looked at, not another folder's file.
+  CHECK_THROWS_WITH(gravity_model_path("egm96"), Catch::Matchers::Contains(folder + "/gravity/EGM96.gfc"));
+  // Every shipped-data lookup goes through data_path(): the same folder for all of them.
+  CHECK(data_path("eop/EOP-All.csv") == folder + "/eop/EOP-All.csv");
+  CHECK(jpl_ephemeris::default_path() == folder + "/ephemeris/de421_2000_2050.bsp");
+  CHECK(jb2008_atmosphere::default_solar_path() == folder + "/space_weather/SOLFSMY.TXT");
+  CHECK(jb2008_atmosphere::default_dtc_path() == folder + "/space_weather/DTCFILE.TXT");
+  CHECK_THROWS_WITH(eop_table::load_default(), Catch::Matchers::Contains(folder + "/eop/EOP-All.csv"));
+  CHECK_THROWS_WITH(igrf_model::load_default(), Catch::Matchers::Contains(folder + "/magnetic/IGRF14.shc"));
+  set_data_directory("");
+  CHECK(gravity_model_path("egm96") == data_path("gravity/EGM96.gfc"));
+  std::filesystem::remove_all(folder);
 }
