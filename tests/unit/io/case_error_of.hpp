@@ -20,4 +20,15 @@ inline std::string error_of(const std::string& yaml) {
   return {};
 }
 
+/// The invalid_input message of validate() on settings built in code; fails the test if they pass.
+inline std::string error_of(const case_settings& s) {
+  try {
+    s.validate();
+  } catch (const invalid_input& e) {
+    return e.what();
+  }
+  FAIL("validate() accepted the settings");
+  return {};
+}
+
 }  // namespace satforge::test

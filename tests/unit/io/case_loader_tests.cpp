@@ -12,6 +12,7 @@
 #include "satforge/core/math.hpp"
 #include "satforge/io/case_loader.hpp"
 #include "case_error_of.hpp"
+#include "readme_example.hpp"
 
 using namespace satforge;
 using Catch::Matchers::Contains;
@@ -22,6 +23,7 @@ namespace {
 const std::string data_dir = std::string(SATFORGE_TEST_DATA_DIR) + "/cases/";
 
 using satforge::test::error_of;
+using satforge::test::readme_example;
 
 /// A valid case around an orbit block (lines 1-3 are name, epoch, "orbit:"; the block starts on line 4).
 std::string with_orbit(const std::string& orbit_block, const std::string& tail = "analyses: [propagate]\n") {
@@ -35,21 +37,6 @@ const std::string good_keplerian =
 /// "propagation: {propagator: numerical}", then `sections` from line 6.
 std::string numerical_case(const std::string& sections) {
   return with_orbit(good_keplerian, "propagation: {propagator: numerical}\n" + sections + "analyses: [propagate]\n");
-}
-
-/// The `index`-th (from 0) ```yaml block of cases/README.md.
-std::string readme_example(std::size_t index) {
-  std::ifstream in(std::string(SATFORGE_SOURCE_DIR) + "/cases/README.md");
-  REQUIRE(in);
-  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::size_t begin = std::string::npos;
-  for (std::size_t i = 0, from = 0; i <= index; ++i, from = begin + 8) {
-    begin = readme.find("```yaml\n", from);
-    REQUIRE(begin != std::string::npos);
-  }
-  const auto end = readme.find("```", begin + 8);
-  REQUIRE(end != std::string::npos);
-  return readme.substr(begin + 8, end - begin - 8);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "satforge/analyses/case_settings.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
+#include "case_error_of.hpp"
 
 using namespace satforge;
 using Catch::Matchers::Contains;
@@ -27,15 +28,7 @@ case_settings valid_case() {
   return s;
 }
 
-std::string error_of(const case_settings& s) {
-  try {
-    s.validate();
-  } catch (const invalid_input& e) {
-    return e.what();
-  }
-  FAIL("validate() accepted the settings");
-  return {};
-}
+using satforge::test::error_of;
 
 }  // namespace
 
