@@ -156,6 +156,21 @@ void validate_propagation(const propagation_settings& p) {
   }
 }
 
+/// propagation.events: the numerical propagator's only; each checked by validate_event.
+void validate_events(const propagation_settings& p, const epoch& start) {
+  if (p.events.empty()) return;
+  if (p.propagator != rules::numerical_propagator) {
+    std::string kinds;
+    for (const event_settings& e : p.events) kinds += (kinds.empty() ? "" : ", ") + std::string(to_string(e.kind()));
+    fail(p.events.front().where.line > 0 ? p.events.front().where : p.where, "propagation.events", "[" + kinds + "]",
+         "is used only by propagator: numerical, but propagation.propagator is " + p.propagator,
+         "propagation.propagator: numerical (or no events)");
+  }
+  for (std::size_t i = 0; i < p.events.size(); ++i) {
+    validate_event(p.events[i], "propagation.events[" + std::to_string(i) + "]", start, p.duration);
+  }
+}
+
 void validate_spacecraft(const spacecraft_settings& sc, const input_location& at) {
   check(at, "spacecraft.mass", sc.mass, rules::mass);
   check(at, "spacecraft.drag_area", sc.drag_area, rules::area);
@@ -564,6 +579,7 @@ void case_settings::validate() const {
   if (name.empty()) fail(case_file, "name", "''", "is empty", "a case name");
   validate_orbit(orbit);
   validate_propagation(propagation);
+  validate_events(propagation, start);
   validate_spacecraft(spacecraft, case_file);
   validate_forces(forces, case_file);
   environment.validate();

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "satforge/analyses/event_table.hpp"
 #include "satforge/analyses/initial_state.hpp"
 #include "case_rules.hpp"
 #include "satforge/atmosphere/atmosphere_factory.hpp"
@@ -14,6 +15,7 @@
 #include "satforge/frames/transforms.hpp"
 #include "satforge/core/data_directory.hpp"
 #include "satforge/forces/force_factory.hpp"
+#include "satforge/propagation/event_factory.hpp"
 #include "satforge/propagation/j2_secular_propagator.hpp"
 #include "satforge/propagation/kepler_propagator.hpp"
 #include "satforge/propagation/numerical_propagator.hpp"
@@ -137,10 +139,24 @@ report_section run_propagate_analysis(const case_settings& settings,
     ns.position_tolerance = prop.position_tolerance;
     ns.central_gm = model.central_gm;
     numerical_propagator<force_model_set> propagator(model.forces, ns, make_environment(eop));
-    const numerical_propagation_result r = propagator.propagate(settings.start, initial, settings.spacecraft.mass, times);
+    const numerical_propagation_result r = propagator.propagate(settings.start, initial, settings.spacecraft.mass, times,
+                                                                make_orbit_events(prop.events, settings.start, eop));
+    times = r.times;  // those reached: an event may stop the propagation, which then ends at it
     for (std::size_t k = 0; k < r.times.size(); ++k) {
       orbit.epochs.push_back(settings.start + r.times[k]);
       orbit.states_gcrf.push_back(r.states_gcrf[k]);
+    }
+    if (r.stopped_by_event) {  // the last row is the final state (after a burn at the same instant)
+      if (times.empty() || r.final_time > times.back()) {
+        times.push_back(r.final_time);
+        orbit.epochs.push_back(settings.start + r.final_time);
+        orbit.states_gcrf.push_back(r.final_state_gcrf);
+      }
+      orbit.states_gcrf.back() = r.final_state_gcrf;
+    }
+    if (!prop.events.empty()) {
+      add_event_outcome(section, r.events);
+      section.tables.push_back(event_table(r.events, eop));
     }
     section.scalars.push_back({"propagator", std::string("numerical, CVODE Adams, ") +
                                (ns.form == equations_form::cowell  ? "Cowell"

@@ -14,6 +14,7 @@
 
 #include "../analyses/case_rules.hpp"
 #include "did_you_mean.hpp"
+#include "event_reader.hpp"
 #include "satforge/analyses/design_analysis.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/io/local_time.hpp"
@@ -405,9 +406,9 @@ class case_reader {
     std::optional<yaml_map> m;
     if (v && !v->is_null()) {
       m = v->as_map({"propagator", "equations", "position_tolerance", "eop", "duration", "step", "sgp4_constants",
-                     "sgp4_opsmode"},
-                    "a map with propagator, duration and step (and for numerical: equations, position_tolerance; "
-                    "for sgp4: sgp4_constants, sgp4_opsmode; eop)");
+                     "sgp4_opsmode", "events"},
+                    "a map with propagator, duration and step (and for numerical: equations, position_tolerance, "
+                    "events; for sgp4: sgp4_constants, sgp4_opsmode; eop)");
     }
     if (auto name = entry(m, "propagator")) {
       p.propagator = read_name(*name, to_vector(rules::propagators), "a known propagator");
@@ -426,8 +427,11 @@ class case_reader {
     // Options of the numerical propagator: an error with any other, defaults recorded only for it.
     const auto equations = entry(m, "equations");
     const auto tolerance = entry(m, "position_tolerance");
+    const auto events = entry(m, "events");
     require_numerical(equations);
     require_numerical(tolerance);
+    require_numerical(events);
+    if (events) p.events = io_detail::read_events(*events);
     m_notes = p.propagator == rules::numerical_propagator;
     if (equations) {
       p.equations = read_name(*equations, to_vector(rules::equations), "a known form of the equations of motion");

@@ -18,6 +18,7 @@
 #include "satforge/forces/force_settings.hpp"
 #include "satforge/frames/frame_id.hpp"
 #include "satforge/meanelements/tle.hpp"
+#include "satforge/propagation/event_settings.hpp"
 #include "satforge/spacecraft/mass_component.hpp"
 #include "satforge/spacecraft/panel.hpp"
 #include "satforge/spacecraft/surface_properties.hpp"
@@ -75,6 +76,10 @@ struct propagation_settings {
   std::string sgp4_constants = "wgs72";
   /// sgp4: the operation mode, "improved" (default) or "afspc" (AIAA 2006-6753).
   std::string sgp4_opsmode = "improved";
+  /// numerical: events detected along the propagation (nodes, apsides, eclipses, heights,
+  /// instants, impulsive manoeuvres; propagation/event_settings.hpp), in the report's `events`
+  /// table; one with `stop` ends the propagation there.
+  std::vector<event_settings> events;
   input_location where;
 };
 
