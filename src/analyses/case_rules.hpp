@@ -170,13 +170,17 @@ struct gravity_model_rule {
   int max_degree;
   bool zonal_only;   ///< order must be 0
 };
-/// Gravity models a case may name (forces.gravity.model).
-inline constexpr std::array<gravity_model_rule, 4> gravity_model_rules{{
+/// Gravity models a case may name (forces.gravity.model), and "file" (forces.gravity.file:
+/// spherical harmonics of an ICGEM file, to its max_degree, checked by validate()).
+inline constexpr std::array<gravity_model_rule, 5> gravity_model_rules{{
     {"point_mass", false, 0, 0, false},
     {"zonal", true, 2, 6, true},    // closed-form J2..J6
     {"egm96", true, 2, 120, false}, // spherical harmonics, to degree 120
     {"jgm3", true, 2, 70, false},   // spherical harmonics, to degree 70
+    {"file", true, 2, 2700, false}, // an ICGEM file: to its max_degree (read_icgem holds 2700)
 }};
+/// The gravity model of forces.gravity.file.
+inline constexpr std::string_view gravity_file_model = "file";
 inline constexpr std::array<std::string_view, 4> gravity_models{"point_mass", "zonal", "egm96", "jgm3"};
 
 /// The rule of `model`, or nullptr for an unknown model.

@@ -2,6 +2,7 @@
 /// (the rules themselves are in case_rules.hpp, shared with the case loader).
 #include "satforge/analyses/case_settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -10,6 +11,7 @@
 #include "case_rules.hpp"
 #include "satforge/analyses/design_analysis.hpp"
 #include "satforge/core/errors.hpp"
+#include "satforge/gravity/gravity_coefficients.hpp"
 
 namespace satforge {
 namespace {
@@ -179,13 +181,36 @@ void validate_spacecraft(const spacecraft_settings& sc, const input_location& at
   check(at, "spacecraft.reflectivity_coefficient", sc.reflectivity_coefficient, rules::reflectivity_coefficient);
 }
 
-void validate_gravity(const gravity_settings& g, const input_location& at) {
+/// forces.gravity.file: a readable ICGEM file whose max_degree covers the degree asked for.
+void validate_gravity_file(const gravity_settings& g, const input_location& at) {
+  const std::string expected = "the path of a readable ICGEM .gfc file (relative to the case file's folder)";
+  if (g.file.empty()) fail(at, "forces.gravity.file", "''", "is empty", expected);
+  icgem_header header;
+  try {
+    header = read_icgem_header(g.file);
+  } catch (const invalid_input& e) {
+    fail(at, "forces.gravity.file", quoted(g.file), std::string("cannot be read (") + e.what() + ")", expected);
+  }
+  if (g.degree < 2 || g.degree > std::min(header.max_degree, 2700)) {
+    fail(at, "forces.gravity.degree", std::to_string(g.degree), "is out of range for file " + g.file,
+         "an integer in [2, " + std::to_string(std::min(header.max_degree, 2700)) + "] (the file's max_degree " +
+             std::to_string(header.max_degree) + ")");
+  }
+}
+
+void validate_gravity(const gravity_settings& g, const input_location& case_file) {
+  const input_location& at = g.where.line > 0 ? g.where : case_file;
   const rules::gravity_model_rule* rule = rules::find_gravity_model(g.model);
   if (rule == nullptr) {
     fail(at, "forces.gravity.model", quoted(g.model), "is not a known gravity model",
          rules::one_of(rules::gravity_models));
   }
+  if (g.model != rules::gravity_file_model && !g.file.empty()) {
+    fail(at, "forces.gravity.file", quoted(g.file), "is given with model " + g.model,
+         "either model (a shipped field) or file (model 'file')");
+  }
   if (!rule->has_degree) return;  // GM only: degree and order are not used
+  if (g.model == rules::gravity_file_model) validate_gravity_file(g, at);
   if (g.degree < rule->min_degree || g.degree > rule->max_degree) {
     fail(at, "forces.gravity.degree", std::to_string(g.degree), "is out of range for model " + g.model,
          rules::degree_expected(*rule));
@@ -223,7 +248,7 @@ void validate_forces(const force_settings& f, const input_location& at) {
 bool is_default(const force_settings& f) {
   const force_settings d;
   return f.gravity.model == d.gravity.model && f.gravity.degree == d.gravity.degree &&
-         f.gravity.order == d.gravity.order && f.drag.enabled == d.drag.enabled && f.srp.enabled == d.srp.enabled &&
+         f.gravity.order == d.gravity.order && f.gravity.file == d.gravity.file && f.drag.enabled == d.drag.enabled && f.srp.enabled == d.srp.enabled &&
          f.srp.shadow == d.srp.shadow && f.srp.moon_shadow == d.srp.moon_shadow && f.third_bodies == d.third_bodies &&
          f.relativity == d.relativity;
 }

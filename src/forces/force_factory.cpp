@@ -42,17 +42,22 @@ void add_gravity(const gravity_settings& g, built_force_model& out) {
                               " (EGM96 values) about the ITRF pole");
     return;
   }
-  if (g.model == "egm96" || g.model == "jgm3") {
-    const gravity_coefficients coefficients = load_gravity_model(g.model, g.degree, g.order);
+  if (g.model == "egm96" || g.model == "jgm3" || g.model == "file") {
+    const bool from_file = g.model == "file";
+    const gravity_coefficients coefficients =
+        from_file ? read_icgem(g.file, g.degree, g.order) : load_gravity_model(g.model, g.degree, g.order);
     auto field = std::make_shared<spherical_harmonic_gravity>(coefficients, g.degree, g.order);
     out.central_gm = field->gm();
     out.forces.add(harmonic_gravity_term{field});
-    out.description.push_back("gravity: " + g.model + " spherical harmonics " + std::to_string(g.degree) + "x" +
+    const std::string name =
+        from_file ? (coefficients.model_name.empty() ? std::string("ICGEM file") : coefficients.model_name) + " (" + g.file + ")"
+                  : g.model;
+    out.description.push_back("gravity: " + name + " spherical harmonics " + std::to_string(g.degree) + "x" +
                               std::to_string(g.order) + " in ITRF (Holmes-Featherstone), GM = " +
                               format("%.10g", field->gm()) + " m^3/s^2, R = " + format("%.8g", field->radius()) + " m");
     return;
   }
-  throw invalid_input("forces.gravity.model: value '" + g.model + "' is unknown: expected point_mass, zonal, egm96 or jgm3");
+  throw invalid_input("forces.gravity.model: value '" + g.model + "' is unknown: expected point_mass, zonal, egm96, jgm3 or file");
 }
 
 }  // namespace

@@ -95,17 +95,13 @@ double normalisation_factor(int n, int m) {
   return std::exp(log_n);
 }
 
-}  // namespace
-
-gravity_coefficients read_icgem(const std::string& path, int max_degree, int max_order) {
-  std::ifstream in(path);
-  if (!in) fail(path, 0, "", "cannot open the ICGEM gravity-field file");
-
+/// Reads the header of `in` (an ICGEM file at `path`) up to and including end_of_head;
+/// `line_number` is left at that line.
+icgem_header read_header(std::istream& in, const std::string& path, int& line_number) {
   std::optional<double> gm, radius;
   std::optional<int> file_max_degree;
   std::string model_name, tide_system = "unknown", errors = "no", norm = "fully_normalized";
   std::string line;
-  int line_number = 0;
   bool header_done = false;
   while (std::getline(in, line)) {
     ++line_number;
@@ -162,6 +158,34 @@ gravity_coefficients read_icgem(const std::string& path, int max_degree, int max
   if (!gm) fail(path, line_number, "earth_gravity_constant", "header lacks earth_gravity_constant");
   if (!radius) fail(path, line_number, "radius", "header lacks radius");
   if (!file_max_degree) fail(path, line_number, "max_degree", "header lacks max_degree");
+  icgem_header h;
+  h.model_name = model_name;
+  h.gm = *gm;
+  h.radius = *radius;
+  h.max_degree = *file_max_degree;
+  h.tide_system = tide_system;
+  h.errors = errors;
+  h.norm = norm;
+  return h;
+}
+
+}  // namespace
+
+icgem_header read_icgem_header(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) fail(path, 0, "", "cannot open the ICGEM gravity-field file");
+  int line_number = 0;
+  return read_header(in, path, line_number);
+}
+
+gravity_coefficients read_icgem(const std::string& path, int max_degree, int max_order) {
+  std::ifstream in(path);
+  if (!in) fail(path, 0, "", "cannot open the ICGEM gravity-field file");
+  int line_number = 0;
+  const icgem_header header = read_header(in, path, line_number);
+  const std::optional<int> file_max_degree = header.max_degree;
+  const std::string& errors = header.errors;
+  std::string line;
 
   const int degree = max_degree < 0 ? *file_max_degree : max_degree;
   if (degree > *file_max_degree)
@@ -177,16 +201,16 @@ gravity_coefficients read_icgem(const std::string& path, int max_degree, int max
          "requested order " + std::to_string(order) + " exceeds the degree " +
              std::to_string(degree));
 
-  gravity_coefficients g(*gm, *radius, degree, order);
-  g.model_name = model_name;
-  g.tide_system = tide_system;
+  gravity_coefficients g(header.gm, header.radius, degree, order);
+  g.model_name = header.model_name;
+  g.tide_system = header.tide_system;
   g.errors = errors;
   const bool with_sigma = errors != "no";
   if (with_sigma) {
     g.sigma_cnm.assign(g.cnm.size(), 0.0);
     g.sigma_snm.assign(g.snm.size(), 0.0);
   }
-  const bool unnormalized = norm == "unnormalized";
+  const bool unnormalized = header.norm == "unnormalized";
   std::vector<char> seen(g.cnm.size(), 0);
   const std::string expected = "expected 'gfc L M C S [sigma_C sigma_S]' with 0 <= M <= L <= " +
                                std::to_string(*file_max_degree);

@@ -742,11 +742,22 @@ class case_reader {
     const std::string key = "forces.gravity";
     std::optional<yaml_map> m;
     if (v && !v->is_null()) {
-      m = v->as_map({"model", "degree", "order"}, "a map with model (and degree, order), e.g. {model: egm96, degree: 8, "
-                                                  "order: 8}");
+      m = v->as_map({"model", "file", "degree", "order"},
+                    "a map with model or file (and degree, order), e.g. {model: egm96, degree: 8, order: 8} or "
+                    "{file: my_field.gfc, degree: 8, order: 8}");
+      g.where = v->location();
     }
+    const auto file = entry(m, "file");
     if (auto model = entry(m, "model")) {
+      if (file) {
+        file->fail("value '" + file->written() + "' is given together with model (at " + model->position() + ")",
+                   "either model (a shipped field) or file (an ICGEM .gfc file)");
+      }
       g.model = read_name(*model, to_vector(rules::gravity_models), "a known gravity model");
+    } else if (file) {
+      // An ICGEM file, relative to the case file's folder; validate() reads its header.
+      g.model = rules::gravity_file_model;
+      g.file = case_relative(file->as_nonempty_text("the path of an ICGEM .gfc gravity-field file"));
     } else {
       note_default(key + ".model", defaults.model);
     }

@@ -3,17 +3,30 @@
 /// needs, built by the case loader, Python or C++, and turned into a force_model_set by
 /// make_force_model (force_factory.hpp). SI units.
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "satforge/core/input_location.hpp"
 
 namespace satforge {
 
 /// Earth gravity.
 struct gravity_settings {
-  /// "point_mass" (GM only), "zonal" (closed-form J2..J6, `degree` 2..6), or a shipped
-  /// spherical-harmonic field: "egm96" (to degree 120) or "jgm3" (to 70).
+  /// "point_mass" (GM only), "zonal" (closed-form J2..J6, `degree` 2..6), a shipped
+  /// spherical-harmonic field: "egm96" (to degree 120) or "jgm3" (to 70), or "file": the ICGEM
+  /// .gfc file `file` (to its max_degree; its GM and radius).
   std::string model = "egm96";
   int degree = 2;  ///< maximum degree
   int order = 0;   ///< maximum order (<= degree; 0 for zonal terms only)
+  /// model "file": the path of an ICGEM .gfc gravity-field file (a case file's is relative to
+  /// its folder, resolved by the loader).
+  std::string file;
+  input_location where;  ///< where the gravity was given (for messages)
+
+  gravity_settings() = default;
+  /// `model` to `degree` and `order` (and for model "file", the file).
+  gravity_settings(std::string model_, int degree_, int order_, std::string file_ = {})
+      : model(std::move(model_)), degree(degree_), order(order_), file(std::move(file_)) {}
 };
 
 /// Atmospheric drag (cannonball). The atmosphere and its space weather are not drag settings:

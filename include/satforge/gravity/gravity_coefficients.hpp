@@ -57,6 +57,21 @@ struct gravity_coefficients {
   std::array<double, 7> zonal_j() const;
 };
 
+/// The header of an ICGEM .gfc file (the keys read_icgem uses).
+struct icgem_header {
+  std::string model_name;               ///< modelname ("" if absent)
+  double gm = 0.0;                      ///< earth_gravity_constant [m^3/s^2]
+  double radius = 0.0;                  ///< [m]
+  int max_degree = 0;                   ///< the file's max_degree
+  std::string tide_system = "unknown";
+  std::string errors = "no";
+  std::string norm = "fully_normalized";
+};
+
+/// Reads only the header of an ICGEM .gfc file (up to end_of_head), with read_icgem's checks
+/// and messages (a file that cannot be opened, a missing or malformed required key).
+icgem_header read_icgem_header(const std::string& path);
+
 /// Reads an ICGEM .gfc gravity-field file (static field), truncated at load to degree
 /// max_degree and order max_order.
 ///

@@ -1,5 +1,6 @@
 // Events of a numerical propagation in a case: the `events` table, a stop by an event as the
-// outcome, nodes and apsides against Kepler's laws, an impulsive manoeuvre against vis-viva.
+// outcome, nodes and apsides against Kepler's laws, an impulsive manoeuvre against vis-viva,
+// and a user gravity file against the shipped model.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -207,4 +208,25 @@ TEST_CASE("events: a manoeuvre with stop ends the propagation just after the bur
   const double a1 = 1.0 / (2.0 / r - (v + 10.0) * (v + 10.0) / gm);
   CHECK(cell(el, el.rows.size() - 1, "time") == 3600.0);
   CHECK(std::abs(cell(el, el.rows.size() - 1, "semi-major axis") * 1e3 - a1) < 1.0);
+}
+
+TEST_CASE("forces.gravity.file: a user .gfc propagates as the shipped model at the same degree", "[analyses][gravity]") {
+  const case_settings from_file = load_case_file(cases + "gravity_file.yaml");
+  CHECK(from_file.forces.gravity.model == "file");
+  CHECK(from_file.forces.gravity.file == std::string(SATFORGE_TEST_DATA_DIR) + "/gravity/egm96_degree4.gfc");
+  case_settings shipped = from_file;
+  shipped.forces.gravity = {"egm96", 4, 4};
+  const report_section a = run_case(from_file).sections.front();
+  const report_section b = run_case(shipped).sections.front();
+  const report_table& ta = table(a, "state_gcrf");
+  const report_table& tb = table(b, "state_gcrf");
+  REQUIRE(ta.rows.size() == tb.rows.size());
+  // The file holds EGM96's coefficients to 4x4 unchanged (tests/data/gravity/README.md): the
+  // same field, so the same propagation (to round-off).
+  for (std::size_t k = 0; k < ta.rows.size(); ++k)
+    for (std::size_t i = 2; i < 8; ++i)
+      CHECK(std::get<double>(ta.rows[k][i]) == Approx(std::get<double>(tb.rows[k][i])).margin(1e-9));
+  bool described = false;
+  for (const std::string& note : a.notes) described = described || note.find("egm96_degree4.gfc") != std::string::npos;
+  CHECK(described);
 }

@@ -155,6 +155,20 @@ TEST_CASE("shipped models by name", "[gravity][icgem]") {
   CHECK_THROWS_AS(gravity_model_path("egm2008"), invalid_input);
 }
 
+TEST_CASE("read_icgem_header: the header alone, with read_icgem's checks", "[gravity][icgem]") {
+  const icgem_header h = read_icgem_header(data_dir + "EGM96.gfc");
+  // data/gravity/EGM96.gfc header lines
+  CHECK(h.model_name == "EGM96");
+  CHECK(h.max_degree == 120);
+  CHECK(h.gm == 0.3986004415E+15);
+  CHECK(h.radius == 0.6378136300E+07);
+  CHECK(h.errors == "formal");
+  CHECK_THROWS_WITH(read_icgem_header("/nonexistent/model.gfc"),
+                    Catch::Matchers::Contains("/nonexistent/model.gfc: cannot open"));
+  CHECK_THROWS_WITH(read_icgem_header(write_gfc("no_degree", "radius 1e6\nearth_gravity_constant 4e14\nend_of_head\n")),
+                    Catch::Matchers::Contains("header lacks max_degree"));
+}
+
 TEST_CASE("the shipped models are found through data_directory(): set_data_directory() wins", "[gravity][data]") {
   // ctest sets SATFORGE_DATA_DIR; the override must still be what the gravity lookup reads.
   const std::string folder = std::string(P_tmpdir) + "/satforge_test_data_directory";

@@ -1,4 +1,4 @@
-// The case loader and validate() on propagation.events: what they read
+// The case loader and validate() on propagation.events and forces.gravity.file: what they read
 // (in SI) and the messages of each error class (file:line:column, key, value, expected).
 #include <catch2/catch.hpp>
 
@@ -124,6 +124,41 @@ TEST_CASE("validate: events built in code", "[io][validate][events]") {
   CHECK_THAT(error_of(s), Contains("propagation.events: value [umbra] is used only by propagator: "
                                             "numerical"));
   CHECK_THROWS_WITH(event_settings::crossing(event_kind::altitude), Contains("event 'altitude' needs parameters"));
+}
+
+TEST_CASE("case loader: forces.gravity.file relative to the case, checked against the file", "[io][case][gravity]") {
+  const std::string folder = std::string(SATFORGE_TEST_DATA_DIR) + "/cases/";
+  auto gravity_case = [](const std::string& gravity) {
+    return "name: test\nepoch: 2005-01-01T00:00:00Z\norbit:\n"
+           "  circular: {altitude: 500 km, inclination: 97.4 deg}\n"
+           "propagation: {propagator: numerical}\nforces:\n  gravity: " + gravity + "\nanalyses: [propagate]\n";
+  };
+  const case_settings s = load_case_text(gravity_case("{file: ../gravity/egm96_degree4.gfc, degree: 4, order: 3}"),
+                                         folder + "x.yaml");
+  CHECK(s.forces.gravity.model == "file");
+  CHECK(s.forces.gravity.file == std::string(SATFORGE_TEST_DATA_DIR) + "/gravity/egm96_degree4.gfc");
+  CHECK(s.forces.gravity.degree == 4);
+  CHECK(s.forces.gravity.order == 3);
+  auto error_in_folder = [&](const std::string& gravity) {
+    try {
+      load_case_text(gravity_case(gravity), folder + "x.yaml");
+    } catch (const invalid_input& e) {
+      return std::string(e.what());
+    }
+    FAIL("no error for " << gravity);
+    return std::string();
+  };
+  CHECK(error_in_folder("{file: ../gravity/egm96_degree4.gfc, degree: 5}") ==
+        folder + "x.yaml:7:12: forces.gravity.degree: value 5 is out of range for file " + std::string(SATFORGE_TEST_DATA_DIR) +
+            "/gravity/egm96_degree4.gfc: expected an integer in [2, 4] (the file's max_degree 4)");
+  CHECK_THAT(error_in_folder("{file: missing.gfc}"),
+             Contains(folder + "x.yaml:7:12: forces.gravity.file: value '" + folder + "missing.gfc' cannot be read (" +
+                      folder + "missing.gfc: cannot open the ICGEM gravity-field file): expected the path of a "
+                      "readable ICGEM .gfc file"));
+  CHECK_THAT(error_in_folder("{file: x.gfc, model: egm96}"),
+             Contains("x.yaml:7:19: forces.gravity.file: value 'x.gfc' is given together with model (at "));
+  CHECK_THAT(error_in_folder("{file: ../gravity/README.md}"), Contains("forces.gravity.file: value '") &&
+                                                                  Contains("no end_of_head line"));
 }
 
 TEST_CASE("case loader: the events example in cases/README.md loads", "[io][case][events]") {
