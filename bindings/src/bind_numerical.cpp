@@ -8,8 +8,9 @@
 #include "space_weather_source.hpp"
 #include "satforge/core/data_directory.hpp"
 #include "satforge/core/errors.hpp"
+#include "satforge/core/name_table.hpp"
 #include "satforge/forces/force_factory.hpp"
-#include "satforge/propagation/orbit_events.hpp"
+#include "satforge/propagation/event_factory.hpp"
 
 namespace satforge::python {
 namespace {
@@ -30,55 +31,57 @@ py::array_t<double> to_array(const cartesian_state& s) {
   return out;
 }
 
-event_direction direction_named(const std::string& name) {
-  if (name == "increasing") return event_direction::increasing;
-  if (name == "decreasing") return event_direction::decreasing;
-  if (name == "both") return event_direction::both;
-  throw invalid_input("event direction '" + name + "': expected increasing, decreasing or both");
+/// A user event from Python: {"g": g(t_tai_seconds, state) -> float, "direction": ..., "stop":
+/// bool, "name": str} (the g callable is called with the GIL taken).
+orbit_event user_event(const py::dict& d) {
+  if (!d.contains("g")) throw invalid_input("event dict: needs a 'g' callable g(t_seconds, state) -> float");
+  orbit_event e;
+  e.name = d.contains("name") ? d["name"].cast<std::string>() : "user event";
+  e.direction = d.contains("direction") ? event_direction_names.parse(d["direction"].cast<std::string>(), "event direction")
+                                        : event_direction::both;
+  auto g = std::make_shared<py::object>(d["g"]);
+  e.g = [g](const epoch& t, const cartesian_state& s, double) {
+    py::gil_scoped_acquire acquire;
+    return (*g)(t.tai_seconds(), to_array(s)).cast<double>();
+  };
+  if (d.contains("stop") && d["stop"].cast<bool>()) e = stop_on(e);
+  return e;
 }
 
-/// One event from Python: a name, ("altitude", metres), or {"g": callable, "direction": ...,
-/// "stop": bool, "name": str}.
-orbit_event event_from(const py::handle& item, const eop_table& eop) {
+/// Settings of a Python event given as an EventSettings, a crossing name or ("altitude", metres).
+event_settings event_settings_from(const py::handle& item) {
+  const std::string forms = join_names(crossing_names()) + ", ('altitude', metres), an EventSettings or a dict with a "
+                            "'g' callable";
+  if (py::isinstance<event_settings>(item)) return item.cast<event_settings>();
   if (py::isinstance<py::str>(item)) {
     const std::string name = item.cast<std::string>();
-    if (name == "ascending_node") return node_event(event_direction::increasing);
-    if (name == "descending_node") return node_event(event_direction::decreasing);
-    if (name == "node") return node_event();
-    if (name == "periapsis") return apsis_event(event_direction::increasing);
-    if (name == "apoapsis") return apsis_event(event_direction::decreasing);
-    if (name == "umbra" || name == "penumbra") {
-      auto env = std::make_shared<environment_provider>(make_environment(eop));
-      return eclipse_event(name == "umbra", [env](const epoch& t) {
-        eval_context c;
-        c.at = t;
-        env->fill(c, needs_sun);
-        return c.sun_gcrf;
-      });
+    const auto kind = event_kind_names.find(name);
+    if (!kind || !is_crossing(*kind))
+      throw invalid_input("event '" + name + "'" + did_you_mean(name, crossing_names()) + ": expected one of " + forms);
+    return event_settings::crossing(*kind);
+  }
+  const py::tuple t = item.cast<py::tuple>();
+  if (t.size() == 2 && t[0].cast<std::string>() == "altitude") return event_settings::altitude_crossing(t[1].cast<double>());
+  throw invalid_input("event tuple: expected ('altitude', metres)");
+}
+
+/// The detectors of Python `events` in order: settings through the event factory (checked as a
+/// case file's are, keys "events[i]"), dicts with a 'g' callable as user events.
+std::vector<orbit_event> events_from(const py::list& events, const epoch& start, double duration, const eop_table& eop) {
+  std::vector<orbit_event> out;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const py::handle item = events[i];
+    if (py::isinstance<py::dict>(item)) {
+      out.push_back(user_event(item.cast<py::dict>()));
+      continue;
     }
-    throw invalid_input("event '" + name + "': expected ascending_node, descending_node, node, periapsis, apoapsis, "
-                        "umbra, penumbra, ('altitude', metres) or a dict with a 'g' callable");
+    if (!py::isinstance<event_settings>(item) && !py::isinstance<py::str>(item) && !py::isinstance<py::tuple>(item))
+      throw invalid_input("event: expected a name, ('altitude', metres), an EventSettings or a dict with a 'g' callable");
+    const event_settings s = event_settings_from(item);
+    validate_event(s, "events[" + std::to_string(i) + "]", start, duration);
+    for (orbit_event& e : make_orbit_events({s}, start, eop)) out.push_back(std::move(e));
   }
-  if (py::isinstance<py::tuple>(item)) {
-    const py::tuple t = item.cast<py::tuple>();
-    if (t.size() == 2 && t[0].cast<std::string>() == "altitude") return altitude_event(t[1].cast<double>(), eop);
-    throw invalid_input("event tuple: expected ('altitude', metres)");
-  }
-  if (py::isinstance<py::dict>(item)) {
-    const py::dict d = item.cast<py::dict>();
-    if (!d.contains("g")) throw invalid_input("event dict: needs a 'g' callable g(t_seconds, state) -> float");
-    orbit_event e;
-    e.name = d.contains("name") ? d["name"].cast<std::string>() : "user event";
-    e.direction = d.contains("direction") ? direction_named(d["direction"].cast<std::string>()) : event_direction::both;
-    auto g = std::make_shared<py::object>(d["g"]);
-    e.g = [g](const epoch& t, const cartesian_state& s, double) {
-      py::gil_scoped_acquire acquire;
-      return (*g)(t.tai_seconds(), to_array(s)).cast<double>();
-    };
-    if (d.contains("stop") && d["stop"].cast<bool>()) e = stop_on(e);
-    return e;
-  }
-  throw invalid_input("event: expected a name, ('altitude', metres) or a dict with a 'g' callable");
+  return out;
 }
 
 }  // namespace
@@ -88,13 +91,17 @@ void bind_numerical(py::module_& m) {
       "propagate_numerical",
       [](const epoch& start, const py::array_t<double, py::array::c_style | py::array::forcecast>& state,
          const py::array_t<double, py::array::c_style | py::array::forcecast>& times, const std::string& gravity, int degree,
-         int order, bool drag, const std::string& atmosphere, bool srp, const std::string& shadow,
+         int order, const std::string& gravity_file, bool drag, const std::string& atmosphere, bool srp, const std::string& shadow,
          const std::vector<std::string>& third_bodies, bool relativity, double mass, double drag_area,
          double drag_coefficient, double srp_area, double reflectivity_coefficient, const std::string& equations,
          double position_tolerance, const std::string& eop_choice, const py::list& events,
          const std::shared_ptr<space_weather_source>& space_weather) {
         force_settings fs;
-        fs.gravity = {gravity, degree, order};
+        if (!gravity_file.empty() && gravity != "egm96")
+          throw invalid_input("gravity '" + gravity + "' and gravity_file '" + gravity_file +
+                              "': expected one of them (gravity_file replaces the model)");
+        fs.gravity = gravity_file.empty() ? gravity_settings{gravity, degree, order}
+                                          : gravity_settings{"file", degree, order, gravity_file};
         fs.drag.enabled = drag;
         fs.srp.enabled = srp;
         fs.srp.shadow = shadow;
@@ -114,10 +121,9 @@ void bind_numerical(py::module_& m) {
         const eop_table eop = eop_choice == "none" ? eop_table{}
                               : eop_table::load(eop_choice == "default" ? data_path("eop/EOP-All.csv") : eop_choice);
         const environment_provider env = make_environment(eop);
-        std::vector<orbit_event> detectors;
-        for (const py::handle& e : events) detectors.push_back(event_from(e, eop));
         if (times.ndim() != 1) throw invalid_input("times: expected a 1-D array of seconds since the start");
         const std::vector<double> grid(times.data(), times.data() + times.shape(0));
+        const std::vector<orbit_event> detectors = events_from(events, start, grid.empty() ? 0.0 : grid.back(), eop);
         const cartesian_state s0 = state_from(state);
         // The propagator and the detectors (which may hold Python callables) live outside the
         // released-GIL block, so they are destroyed with the GIL held.
@@ -162,7 +168,7 @@ void bind_numerical(py::module_& m) {
         return out;
       },
       py::arg("start"), py::arg("state"), py::arg("times"), py::kw_only(), py::arg("gravity") = "egm96",
-      py::arg("degree") = 2, py::arg("order") = 0, py::arg("drag") = false, py::arg("atmosphere") = "exponential",
+      py::arg("degree") = 2, py::arg("order") = 0, py::arg("gravity_file") = "", py::arg("drag") = false, py::arg("atmosphere") = "exponential",
       py::arg("srp") = false, py::arg("shadow") = "conical", py::arg("third_bodies") = std::vector<std::string>{},
       py::arg("relativity") = false, py::arg("mass") = 100.0, py::arg("drag_area") = 1.0,
       py::arg("drag_coefficient") = 2.2, py::arg("srp_area") = 1.0, py::arg("reflectivity_coefficient") = 1.3,
@@ -170,12 +176,13 @@ void bind_numerical(py::module_& m) {
       py::arg("events") = py::list(), py::arg("space_weather") = nullptr,
       "Numerical orbit propagation (CVODE Adams) from `start` (Epoch) and a GCRF state (6,) [m, m/s] over\n"
       "`times` (N,) [s since start, increasing]. Forces: gravity 'point_mass' | 'zonal' (degree 2..6) |\n"
-      "'egm96' | 'jgm3' to degree/order; drag (atmosphere: one of satforge.atmosphere.model_names, its\n"
+      "'egm96' | 'jgm3' to degree/order, or the ICGEM .gfc file `gravity_file` to degree/order; drag (atmosphere: one of satforge.atmosphere.model_names, its\n"
       "indices from `space_weather`, a satforge.atmosphere.SpaceWeather, default the shipped file);\n"
       "srp (shadow 'none' |\n"
       "'cylindrical' | 'conical'); third_bodies ['sun', 'moon'] (JPL DE421); relativity. Events: names\n"
-      "'ascending_node', 'descending_node', 'node', 'periapsis', 'apoapsis', 'umbra', 'penumbra',\n"
-      "('altitude', metres), or {'g': g(t_tai_seconds, state) -> float, 'direction': 'increasing' |\n"
+      "'ascending_node', 'descending_node', 'node', 'periapsis', 'apoapsis', 'apsis', 'umbra', 'penumbra',\n"
+      "('altitude', metres), EventSettings (heights, dates, manoeuvres, with direction and stop, checked\n"
+      "as a case file's), or {'g': g(t_tai_seconds, state) -> float, 'direction': 'increasing' |\n"
       "'decreasing' | 'both', 'stop': bool, 'name': str}. Returns a dict: times, states (N, 6), masses,\n"
       "events [{name, t, epoch, increasing, state, mass}], statistics, stopped_by_event, final_time,\n"
       "final_state, force_model (a description per term). The GIL is released while integrating.");

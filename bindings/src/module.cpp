@@ -17,6 +17,7 @@ PYBIND11_MODULE(_core, m) {
   // arguments (numerical propagation): registered types name themselves in later signatures.
   satforge::python::bind_jb2008(m);
   satforge::python::bind_atmosphere(m);
+  satforge::python::bind_events(m);
   satforge::python::bind_numerical(m);
   satforge::python::bind_environment(m);
   satforge::python::bind_cases(m);

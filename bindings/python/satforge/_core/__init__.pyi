@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import _atmosphere
-__all__: list[str] = ['BrouwerLyddaneModel', 'BrouwerMeanElements', 'BrouwerMeanIterationSettings', 'CIRCULAR_ECCENTRICITY_THRESHOLD', 'DomainError', 'EQUATORIAL_INCLINATION_THRESHOLD', 'EopTable', 'EopValues', 'Epoch', 'EquinoctialElements', 'Frame', 'FrozenOrbit', 'InvalidInputError', 'Jb2008Atmosphere', 'Jb2008Indices', 'JplEphemeris', 'KeplerPropagator', 'KeplerianElements', 'LocalFrame', 'MassProperties', 'MeteoroidEnvironment', 'ModifiedEquinoctialElements', 'Omm', 'Panel', 'PanelLoad', 'PropagationError', 'RepeatGroundTrack', 'SECONDS_PER_JULIAN_YEAR', 'Sgp4', 'Sgp4Batch', 'Sgp4Gravity', 'Sgp4Status', 'TimeScale', 'Tle', 'TorqueStatistics', 'UnloadingSizing', 'WalkerSatellite', 'WheelSizing', 'WorstCaseBudget', 'WorstCaseTorque', 'aerodynamic_load', 'apoapsis_radius', 'atomic_oxygen_exposure', 'atomic_oxygen_flux', 'bdot_detumbling_time', 'beta_angle', 'beta_angle_history', 'box_panels', 'brouwer_from_kozai_mean_motion', 'brouwer_mean_to_osculating', 'brouwer_mean_to_state', 'brouwer_secular_advance', 'cartesian_to_equinoctial', 'cartesian_to_keplerian', 'cartesian_to_modified_equinoctial', 'conical_shadow', 'cour_palais_critical_diameter', 'cour_palais_penetration_depth', 'critical_inclination', 'cylindrical_shadow', 'data_directory', 'earth_angular_velocity', 'earth_rotation_angle', 'eccentric_to_mean', 'eccentric_to_true', 'eclipse_fraction_circular', 'eme2000_to_gcrf', 'equinoctial_to_cartesian', 'equinoctial_to_keplerian', 'erosion_materials', 'expected_impacts', 'format_omm_xml', 'format_tles', 'from_local_relative', 'frozen_orbit_j2_j3', 'gcrf_to_eme2000', 'gcrf_to_eme2000_matrix', 'gcrf_to_itrf', 'gcrf_to_itrf_matrix', 'gcrf_to_teme', 'geodetic_to_itrf', 'gravity_gradient_torque', 'gravity_gradient_worst_case', 'ground_track', 'grun_flux', 'hyperbolic_to_mean', 'hyperbolic_to_true', 'inertial_to_local_matrix', 'itrf_to_gcrf', 'itrf_to_gcrf_matrix', 'itrf_to_geodetic', 'itrf_to_ned_matrix', 'itrf_to_teme', 'jb2008', 'jb2008_density', 'keplerian_to_cartesian', 'keplerian_to_equinoctial', 'keplerian_to_modified_equinoctial', 'kozai_from_brouwer_mean_motion', 'local_frame_angular_velocity', 'local_time_of_ascending_node', 'magnetic_torque', 'magnetorquer_dipole', 'make_mass_properties', 'make_panel', 'mean_motion', 'mean_to_true', 'meteoroid_environment', 'modified_equinoctial_to_cartesian', 'modified_equinoctial_to_keplerian', 'moon_ecliptic_meeus', 'moon_position_low_precision', 'moon_position_meeus', 'nasa91_flux', 'orbital_period', 'osculating_to_brouwer_mean', 'parabolic_to_mean', 'parabolic_to_true', 'parse_omm_kvn', 'parse_omm_xml', 'parse_tle', 'parse_tles', 'particle_kinetic_energy', 'penumbra_g', 'periapsis_radius', 'probability_of_no_impact', 'propagate_kepler', 'propagate_numerical', 'raan_from_local_time_of_ascending_node', 'read_omm_file', 'read_tle_file', 'render_case_report', 'repeat_ground_tracks', 'rotation_matrix', 'run_case', 'run_case_text', 'rv2coe_auxiliary_angles', 'set_data_directory', 'size_momentum_unloading', 'size_reaction_wheel', 'solar_radiation_load', 'solve_kepler_elliptic', 'solve_kepler_hyperbolic', 'solve_kepler_parabolic', 'solve_repeat_ground_track', 'specific_energy', 'sphere_diameter', 'sphere_mass', 'state_to_brouwer_mean', 'sun_position_low_precision', 'sun_right_ascension', 'sun_synchronous_inclination', 'sun_synchronous_node_rate', 'sun_synchronous_semi_major_axis', 'teme_to_gcrf', 'teme_to_itrf', 'teme_to_itrf_matrix', 'tle_checksum', 'to_local_relative', 'torque_history', 'torque_statistics', 'transform', 'true_to_eccentric', 'true_to_hyperbolic', 'true_to_mean', 'true_to_parabolic', 'umbra_g', 'validate_case', 'walker_constellation', 'worst_case_torques']
+__all__: list[str] = ['BrouwerLyddaneModel', 'BrouwerMeanElements', 'BrouwerMeanIterationSettings', 'CIRCULAR_ECCENTRICITY_THRESHOLD', 'DomainError', 'EQUATORIAL_INCLINATION_THRESHOLD', 'EopTable', 'EopValues', 'Epoch', 'EquinoctialElements', 'EventSettings', 'Frame', 'FrozenOrbit', 'InvalidInputError', 'Jb2008Atmosphere', 'Jb2008Indices', 'JplEphemeris', 'KeplerPropagator', 'KeplerianElements', 'LocalFrame', 'MassProperties', 'MeteoroidEnvironment', 'ModifiedEquinoctialElements', 'Omm', 'Panel', 'PanelLoad', 'PropagationError', 'RepeatGroundTrack', 'SECONDS_PER_JULIAN_YEAR', 'Sgp4', 'Sgp4Batch', 'Sgp4Gravity', 'Sgp4Status', 'TimeScale', 'Tle', 'TorqueStatistics', 'UnloadingSizing', 'WalkerSatellite', 'WheelSizing', 'WorstCaseBudget', 'WorstCaseTorque', 'aerodynamic_load', 'apoapsis_radius', 'atomic_oxygen_exposure', 'atomic_oxygen_flux', 'bdot_detumbling_time', 'beta_angle', 'beta_angle_history', 'box_panels', 'brouwer_from_kozai_mean_motion', 'brouwer_mean_to_osculating', 'brouwer_mean_to_state', 'brouwer_secular_advance', 'cartesian_to_equinoctial', 'cartesian_to_keplerian', 'cartesian_to_modified_equinoctial', 'conical_shadow', 'cour_palais_critical_diameter', 'cour_palais_penetration_depth', 'critical_inclination', 'cylindrical_shadow', 'data_directory', 'earth_angular_velocity', 'earth_rotation_angle', 'eccentric_to_mean', 'eccentric_to_true', 'eclipse_fraction_circular', 'eme2000_to_gcrf', 'equinoctial_to_cartesian', 'equinoctial_to_keplerian', 'erosion_materials', 'expected_impacts', 'format_omm_xml', 'format_tles', 'from_local_relative', 'frozen_orbit_j2_j3', 'gcrf_to_eme2000', 'gcrf_to_eme2000_matrix', 'gcrf_to_itrf', 'gcrf_to_itrf_matrix', 'gcrf_to_teme', 'geodetic_to_itrf', 'gravity_gradient_torque', 'gravity_gradient_worst_case', 'ground_track', 'grun_flux', 'hyperbolic_to_mean', 'hyperbolic_to_true', 'inertial_to_local_matrix', 'itrf_to_gcrf', 'itrf_to_gcrf_matrix', 'itrf_to_geodetic', 'itrf_to_ned_matrix', 'itrf_to_teme', 'jb2008', 'jb2008_density', 'keplerian_to_cartesian', 'keplerian_to_equinoctial', 'keplerian_to_modified_equinoctial', 'kozai_from_brouwer_mean_motion', 'local_frame_angular_velocity', 'local_time_of_ascending_node', 'magnetic_torque', 'magnetorquer_dipole', 'make_mass_properties', 'make_panel', 'mean_motion', 'mean_to_true', 'meteoroid_environment', 'modified_equinoctial_to_cartesian', 'modified_equinoctial_to_keplerian', 'moon_ecliptic_meeus', 'moon_position_low_precision', 'moon_position_meeus', 'nasa91_flux', 'orbital_period', 'osculating_to_brouwer_mean', 'parabolic_to_mean', 'parabolic_to_true', 'parse_omm_kvn', 'parse_omm_xml', 'parse_tle', 'parse_tles', 'particle_kinetic_energy', 'penumbra_g', 'periapsis_radius', 'probability_of_no_impact', 'propagate_kepler', 'propagate_numerical', 'raan_from_local_time_of_ascending_node', 'read_omm_file', 'read_tle_file', 'render_case_report', 'repeat_ground_tracks', 'rotation_matrix', 'run_case', 'run_case_text', 'rv2coe_auxiliary_angles', 'set_data_directory', 'size_momentum_unloading', 'size_reaction_wheel', 'solar_radiation_load', 'solve_kepler_elliptic', 'solve_kepler_hyperbolic', 'solve_kepler_parabolic', 'solve_repeat_ground_track', 'specific_energy', 'sphere_diameter', 'sphere_mass', 'state_to_brouwer_mean', 'sun_position_low_precision', 'sun_right_ascension', 'sun_synchronous_inclination', 'sun_synchronous_node_rate', 'sun_synchronous_semi_major_axis', 'teme_to_gcrf', 'teme_to_itrf', 'teme_to_itrf_matrix', 'tle_checksum', 'to_local_relative', 'torque_history', 'torque_statistics', 'transform', 'true_to_eccentric', 'true_to_hyperbolic', 'true_to_mean', 'true_to_parabolic', 'umbra_g', 'validate_case', 'walker_constellation', 'worst_case_torques']
 class InvalidInputError(ValueError):
     """
     Bad arguments or a bad case file: the message names file:line:column, key, value and what was expected.
@@ -799,6 +799,62 @@ class Jb2008Atmosphere:
         The Jb2008Indices at an epoch.
         """
     def name(self) -> str:
+        ...
+class EventSettings:
+    """
+    One orbit event for propagate_numerical(events=[...]),
+    as a case file's propagation.events gives it (cases/README.md): a crossing (node, apsis,
+    umbra, penumbra), a geodetic height, an instant, or an impulsive manoeuvre. Every event may
+    stop the propagation (stop=True); crossings and heights may take a direction ('increasing',
+    'decreasing' or 'both'). Build one with the static constructors.
+    """
+    @staticmethod
+    def altitude(altitude: typing.SupportsFloat | typing.SupportsIndex, direction: str | None = None, stop: bool = False) -> EventSettings:
+        """
+        A geodetic height (WGS-84) crossed [m]; direction 'decreasing' = descent through it.
+        """
+    @staticmethod
+    def crossing(kind: str, direction: str | None = None, stop: bool = False) -> EventSettings:
+        """
+        A crossing: kind one of 'ascending_node', 'descending_node', 'node', 'periapsis', 'apoapsis', 'apsis', 'umbra', 'penumbra' (decreasing = entry into the shadow).
+        """
+    @staticmethod
+    def date(at: Epoch | typing.SupportsFloat | typing.SupportsIndex, stop: bool = False) -> EventSettings:
+        """
+        An instant: an Epoch, or seconds after the start.
+        """
+    @staticmethod
+    def manoeuvre(at: Epoch | typing.SupportsFloat | typing.SupportsIndex, delta_v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], frame: str = 'rsw', isp: typing.SupportsFloat | typing.SupportsIndex = 0.0, stop: bool = False) -> EventSettings:
+        """
+        An impulsive manoeuvre at `at` (an Epoch, or seconds after the start): delta_v (3,) [m/s] in frame 'rsw' (radial, along-track, cross-track), 'vnc', 'lvlh', 'lvlh_ccsds' or 'gcrf'; the mass reduced by the rocket equation with isp [s] (0: no mass change). With stop=True the propagation ends just after the burn.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def direction(self) -> str | None:
+        """
+        The crossing direction, or None (both).
+        """
+    @property
+    def kind(self) -> str:
+        """
+        The event's kind ('ascending_node', ..., 'altitude', 'date', 'manoeuvre').
+        """
+    @property
+    def name(self) -> str:
+        """
+        The name in results ('' for the default name).
+        """
+    @name.setter
+    def name(self, arg0: str) -> None:
+        ...
+    @property
+    def stop(self) -> bool:
+        """
+        Whether the propagation ends at the event.
+        """
+    @stop.setter
+    def stop(self, arg0: bool) -> None:
         ...
 class MeteoroidEnvironment:
     """
@@ -1949,16 +2005,17 @@ def propagate_kepler(state: typing.Annotated[numpy.typing.ArrayLike, numpy.float
     """
     Two-body state(s) [x, y, z, vx, vy, vz] (m, m/s) a time dt [s] after `state` (shape (6,)): dt scalar -> (6,), dt of shape (N,) -> (N, 6). Universal variables (Vallado 4th ed., Algorithm 8), every conic, any time span. gm [m^3/s^2] defaults to EGM96 Earth (3.986004415e14). Raises ValueError for invalid input, RuntimeError (propagation_error) if the iteration fails. The GIL is released during the computation.
     """
-def propagate_numerical(start: Epoch, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], *, gravity: str = 'egm96', degree: typing.SupportsInt | typing.SupportsIndex = 2, order: typing.SupportsInt | typing.SupportsIndex = 0, drag: bool = False, atmosphere: str = 'exponential', srp: bool = False, shadow: str = 'conical', third_bodies: collections.abc.Sequence[str] = [], relativity: bool = False, mass: typing.SupportsFloat | typing.SupportsIndex = 100.0, drag_area: typing.SupportsFloat | typing.SupportsIndex = 1.0, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex = 2.2, srp_area: typing.SupportsFloat | typing.SupportsIndex = 1.0, reflectivity_coefficient: typing.SupportsFloat | typing.SupportsIndex = 1.3, equations: str = 'equinoctial', position_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-05, eop: str = 'default', events: list = [], space_weather: _atmosphere.SpaceWeather = None) -> dict:
+def propagate_numerical(start: Epoch, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], *, gravity: str = 'egm96', degree: typing.SupportsInt | typing.SupportsIndex = 2, order: typing.SupportsInt | typing.SupportsIndex = 0, gravity_file: str = '', drag: bool = False, atmosphere: str = 'exponential', srp: bool = False, shadow: str = 'conical', third_bodies: collections.abc.Sequence[str] = [], relativity: bool = False, mass: typing.SupportsFloat | typing.SupportsIndex = 100.0, drag_area: typing.SupportsFloat | typing.SupportsIndex = 1.0, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex = 2.2, srp_area: typing.SupportsFloat | typing.SupportsIndex = 1.0, reflectivity_coefficient: typing.SupportsFloat | typing.SupportsIndex = 1.3, equations: str = 'equinoctial', position_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-05, eop: str = 'default', events: list = [], space_weather: _atmosphere.SpaceWeather = None) -> dict:
     """
     Numerical orbit propagation (CVODE Adams) from `start` (Epoch) and a GCRF state (6,) [m, m/s] over
     `times` (N,) [s since start, increasing]. Forces: gravity 'point_mass' | 'zonal' (degree 2..6) |
-    'egm96' | 'jgm3' to degree/order; drag (atmosphere: one of satforge.atmosphere.model_names, its
+    'egm96' | 'jgm3' to degree/order, or the ICGEM .gfc file `gravity_file` to degree/order; drag (atmosphere: one of satforge.atmosphere.model_names, its
     indices from `space_weather`, a satforge.atmosphere.SpaceWeather, default the shipped file);
     srp (shadow 'none' |
     'cylindrical' | 'conical'); third_bodies ['sun', 'moon'] (JPL DE421); relativity. Events: names
-    'ascending_node', 'descending_node', 'node', 'periapsis', 'apoapsis', 'umbra', 'penumbra',
-    ('altitude', metres), or {'g': g(t_tai_seconds, state) -> float, 'direction': 'increasing' |
+    'ascending_node', 'descending_node', 'node', 'periapsis', 'apoapsis', 'apsis', 'umbra', 'penumbra',
+    ('altitude', metres), EventSettings (heights, dates, manoeuvres, with direction and stop, checked
+    as a case file's), or {'g': g(t_tai_seconds, state) -> float, 'direction': 'increasing' |
     'decreasing' | 'both', 'stop': bool, 'name': str}. Returns a dict: times, states (N, 6), masses,
     events [{name, t, epoch, increasing, state, mass}], statistics, stopped_by_event, final_time,
     final_state, force_model (a description per term). The GIL is released while integrating.
