@@ -10,6 +10,7 @@
 #include "satforge/elements/keplerian.hpp"
 #include "satforge/forces/force_factory.hpp"
 #include "satforge/meanelements/mean_motion.hpp"
+#include "satforge/propagation/event_factory.hpp"
 #include "satforge/propagation/j2_secular_propagator.hpp"
 #include "satforge/propagation/kepler_propagator.hpp"
 #include "satforge/propagation/sgp4.hpp"
@@ -185,6 +186,7 @@ class numerical_case_propagator final : public case_propagator {
     ns.position_tolerance = c.propagation.position_tolerance;
     ns.central_gm = model.central_gm;
     m_propagator = std::make_unique<numerical_propagator<force_model_set>>(std::move(model.forces), ns, make_environment(eop));
+    m_events = make_orbit_events(c.propagation.events, c.start, eop);
     const std::string form = ns.form == equations_form::cowell  ? "Cowell"
                              : ns.form == equations_form::encke ? "Encke"
                                                                 : "modified equinoctial elements";
@@ -201,7 +203,7 @@ class numerical_case_propagator final : public case_propagator {
     return std::nullopt;
   }
   propagated_samples propagate(const std::vector<double>& times) const override {
-    const numerical_propagation_result r = m_propagator->propagate(m_start, m_initial, m_mass, times);
+    const numerical_propagation_result r = m_propagator->propagate(m_start, m_initial, m_mass, times, m_events);
     propagated_samples out;
     out.times = r.times;
     out.states_gcrf = r.states_gcrf;
@@ -209,6 +211,8 @@ class numerical_case_propagator final : public case_propagator {
     out.stopped_by_event = r.stopped_by_event;
     out.statistics = r.statistics;
     out.final_mass = r.final_mass;
+    out.final_time = r.final_time;
+    out.final_state_gcrf = r.final_state_gcrf;
     if (out.times.size() < times.size()) {
       out.end_note = "the propagation stopped at " + (m_start + r.final_time).to_iso8601(time_scale::utc, 3) +
                      (r.stopped_by_event ? " (a stopping event)" : "");
@@ -221,13 +225,14 @@ class numerical_case_propagator final : public case_propagator {
   double m_mass;
   // propagate() is logically const: the integrator's work space changes, not the propagator.
   std::unique_ptr<numerical_propagator<force_model_set>> m_propagator;
+  std::vector<orbit_event> m_events;  ///< the case's propagation.events
 };
 
 }  // namespace
 
 eop_table case_eop(const propagation_settings& p) {
   if (p.eop == "none") return {};
-  const std::string path = p.eop == "default" ? data_directory() + "/eop/EOP-All.csv" : p.eop;
+  const std::string path = p.eop == "default" ? data_path("eop/EOP-All.csv") : p.eop;
   try {
     return eop_table::load(path);
   } catch (const invalid_input& e) {

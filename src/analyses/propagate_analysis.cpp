@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "satforge/analyses/case_trajectory.hpp"
+#include "satforge/analyses/event_table.hpp"
 #include "settings_checks.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
@@ -67,7 +68,7 @@ report_section analysis_entry<propagate_analysis_settings>::run(const propagate_
   const eop_table& eop = context.eop();
   const propagator_description& described = path.description();
   std::string end_note;
-  const trajectory orbit = path.sample(output_grid(prop.duration, prop.step), &end_note);
+  trajectory orbit = path.sample(output_grid(prop.duration, prop.step), &end_note);
   const std::vector<double>& times = orbit.times;
   const cartesian_state initial = path.propagator().initial_state();
 
@@ -80,6 +81,20 @@ report_section analysis_entry<propagate_analysis_settings>::run(const propagate_
     section.scalars.push_back({"integrator steps", static_cast<double>(run.statistics.steps), "", ""});
     section.scalars.push_back({"right-hand-side evaluations", static_cast<double>(run.statistics.rhs_evaluations), "", ""});
     section.scalars.push_back({"final mass", run.final_mass, "kg", ""});
+    if (run.stopped_by_event && !orbit.times.empty()) {
+      // The tables end at the stop: its final state is the last row (after a burn at the same instant).
+      if (run.final_time > orbit.times.back()) {
+        orbit.times.push_back(run.final_time);
+        orbit.epochs.push_back(settings.start + run.final_time);
+        orbit.states_gcrf.push_back(run.final_state_gcrf);
+      }
+      orbit.states_gcrf.back() = run.final_state_gcrf;
+      end_note.clear();  // the stop is the outcome (add_event_outcome), not a truncation
+    }
+    if (!prop.events.empty()) {
+      add_event_outcome(section, run.events);
+      section.tables.push_back(event_table(run.events, eop));
+    }
   }
   if (!end_note.empty()) section.notes.push_back(end_note + "; the tables end at the last valid time.");
   if (orbit.states_gcrf.empty()) {

@@ -14,6 +14,7 @@
 
 #include "../analyses/case_rules.hpp"
 #include "did_you_mean.hpp"
+#include "event_reader.hpp"
 #include "satforge/analyses/analysis_registry.hpp"
 #include "satforge/analyses/design_analysis.hpp"
 #include "satforge/core/errors.hpp"
@@ -406,9 +407,9 @@ class case_reader {
     std::optional<yaml_map> m;
     if (v && !v->is_null()) {
       m = v->as_map({"propagator", "equations", "position_tolerance", "eop", "duration", "step", "sgp4_constants",
-                     "sgp4_opsmode"},
-                    "a map with propagator, duration and step (and for numerical: equations, position_tolerance; "
-                    "for sgp4: sgp4_constants, sgp4_opsmode; eop)");
+                     "sgp4_opsmode", "events"},
+                    "a map with propagator, duration and step (and for numerical: equations, position_tolerance, "
+                    "events; for sgp4: sgp4_constants, sgp4_opsmode; eop)");
     }
     if (auto name = entry(m, "propagator")) {
       p.propagator = read_name(*name, to_vector(rules::propagators), "a known propagator");
@@ -427,8 +428,11 @@ class case_reader {
     // Options of the numerical propagator: an error with any other, defaults recorded only for it.
     const auto equations = entry(m, "equations");
     const auto tolerance = entry(m, "position_tolerance");
+    const auto events = entry(m, "events");
     require_numerical(equations);
     require_numerical(tolerance);
+    require_numerical(events);
+    if (events) p.events = io_detail::read_events(*events);
     m_notes = p.propagator == rules::numerical_propagator;
     if (equations) {
       p.equations = read_name(*equations, to_vector(rules::equations), "a known form of the equations of motion");
@@ -743,11 +747,22 @@ class case_reader {
     const std::string key = "forces.gravity";
     std::optional<yaml_map> m;
     if (v && !v->is_null()) {
-      m = v->as_map({"model", "degree", "order"}, "a map with model (and degree, order), e.g. {model: egm96, degree: 8, "
-                                                  "order: 8}");
+      m = v->as_map({"model", "file", "degree", "order"},
+                    "a map with model or file (and degree, order), e.g. {model: egm96, degree: 8, order: 8} or "
+                    "{file: my_field.gfc, degree: 8, order: 8}");
+      g.where = v->location();
     }
+    const auto file = entry(m, "file");
     if (auto model = entry(m, "model")) {
+      if (file) {
+        file->fail("value '" + file->written() + "' is given together with model (at " + model->position() + ")",
+                   "either model (a shipped field) or file (an ICGEM .gfc file)");
+      }
       g.model = read_name(*model, to_vector(rules::gravity_models), "a known gravity model");
+    } else if (file) {
+      // An ICGEM file, relative to the case file's folder; validate() reads its header.
+      g.model = rules::gravity_file_model;
+      g.file = case_relative(file->as_nonempty_text("the path of an ICGEM .gfc gravity-field file"));
     } else {
       note_default(key + ".model", defaults.model);
     }

@@ -33,6 +33,8 @@ struct propagated_samples {
   std::string end_note;                       ///< why it ended before the last time ("" if it did not)
   solver_statistics statistics;               ///< numerical: CVODE's counters
   double final_mass = 0.0;                    ///< [kg] numerical
+  double final_time = 0.0;                    ///< [s] numerical: where the integration ended (a stop)
+  cartesian_state final_state_gcrf;           ///< numerical: the state there (after any burn)
 };
 
 /// A case's propagator. Analytic propagators evaluate any time on its own; the numerical one

@@ -57,6 +57,21 @@ struct gravity_coefficients {
   std::array<double, 7> zonal_j() const;
 };
 
+/// The header of an ICGEM .gfc file (the keys read_icgem uses).
+struct icgem_header {
+  std::string model_name;               ///< modelname ("" if absent)
+  double gm = 0.0;                      ///< earth_gravity_constant [m^3/s^2]
+  double radius = 0.0;                  ///< [m]
+  int max_degree = 0;                   ///< the file's max_degree
+  std::string tide_system = "unknown";
+  std::string errors = "no";
+  std::string norm = "fully_normalized";
+};
+
+/// Reads only the header of an ICGEM .gfc file (up to end_of_head), with read_icgem's checks
+/// and messages (a file that cannot be opened, a missing or malformed required key).
+icgem_header read_icgem_header(const std::string& path);
+
 /// Reads an ICGEM .gfc gravity-field file (static field), truncated at load to degree
 /// max_degree and order max_order.
 ///
@@ -78,10 +93,10 @@ struct gravity_coefficients {
 gravity_coefficients read_icgem(const std::string& path, int max_degree = -1, int max_order = -1);
 
 /// Path of a gravity model shipped in data/gravity/: "egm96" (EGM96.gfc, degree 120) or "jgm3"
-/// (JGM3.gfc, degree 70), case-insensitive ("JGM-3" accepted). The data directory is
-/// $SATFORGE_DATA_DIR if set, else the source tree's data/ when it exists (build tree), else the
-/// installed share/satforge. Throws invalid_input for an unknown model name (listing the known
-/// ones) or when the file is not found.
+/// (JGM3.gfc, degree 70), case-insensitive ("JGM-3" accepted), in data_path("gravity/...")
+/// (core/data_directory.hpp: set_data_directory(), else $SATFORGE_DATA_DIR, else the build or
+/// install tree). Throws invalid_input for an unknown model name (listing the known ones) or
+/// when the file is not there (naming the path).
 std::string gravity_model_path(const std::string& model);
 
 /// read_icgem(gravity_model_path(model), max_degree, max_order).
