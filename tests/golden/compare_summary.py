@@ -8,7 +8,8 @@ DIR is the run's output folder (`satforge run CASE --out DIR --format all`): its
 one CSV per table. The golden of case NAME is <golden-dir>/NAME.summary.json and
 <golden-dir>/NAME/<table>.csv. Structure is compared exactly (titles, sections, scalar names, units
 and notes, table names, titles, files, columns and row counts, section and case notes, text values,
-CSV headers and text cells); numbers within the tolerances of tolerances.json. Volatile text is
+CSV headers and text cells, and the machine ids of sections, scalars and columns, a scalar's unique
+in its section and a column's in its table); numbers within the tolerances of tolerances.json. Volatile text is
 masked in both before comparing (and in the golden when it is written): the source folder (it
 appears in case_file and in notes naming files) becomes "<source>", and the version in the case
 note "satforge <version>, epoch ..." becomes "<version>".
@@ -91,7 +92,7 @@ class Tolerances:
     "unit", "rel", "abs", "why"}]}. A number passes if |new - golden| <= max(abs, rel * scale).
     Every rule whose case, section and field globs (fnmatch; "*" if left out) and unit (if given)
     match applies in order over the default, a later one overriding an earlier one's rel or abs.
-    A field is a scalar's name or "<table>/<column name>"; abs is in the rule's unit, so a rule
+    A field is a scalar's id or name, or "<table>/<column id or name>"; abs is in the rule's unit, so a rule
     with abs must name its unit (a field whose unit changes is then not silently loosened)."""
 
     KEYS = {"case", "section", "field", "unit", "rel", "abs", "why"}
@@ -114,7 +115,7 @@ class Tolerances:
                 raise UsageError(f"{self.path}: rules[{i}] ({rule['field']}): expected a 'why'")
 
     def lookup(self, case, section, keys, unit):
-        """The tolerance {"rel", "abs"} of a field named by any of `keys` (e.g. its display name)."""
+        """The tolerance {"rel", "abs"} of a field named by any of `keys` (its id, its display name)."""
         tol = dict(self.default)
         for rule in self.rules:
             if ("unit" in rule and rule["unit"] != unit
@@ -206,9 +207,19 @@ class Comparison:
         else:
             self.same(where, golden, new)
 
+    def unique_ids(self, where, entries):
+        """The ids of a group (a section's scalars, a table's columns) are unique."""
+        seen = {}
+        for e in entries:
+            if "id" in e:
+                seen.setdefault(e["id"], []).append(e.get("name"))
+        for i, names in seen.items():
+            if len(names) > 1:
+                self.fail(where, f"id {fmt(i)} is used by {fmt(names)} (ids must be unique)")
+
     def summary(self, golden, new):
-        self.same("title", golden.get("title"), new.get("title"))
-        self.same("case_file", golden.get("case_file"), new.get("case_file"))
+        for key in sorted((set(golden) | set(new)) - {"sections", "notes"}):
+            self.same(key, golden.get(key), new.get(key))
         gs, ns = golden.get("sections", []), new.get("sections", [])
         if self.same_names("section titles", [s["title"] for s in gs], [s["title"] for s in ns]):
             for i, (g, n) in enumerate(zip(gs, ns)):
@@ -216,14 +227,20 @@ class Comparison:
         self.same_texts("case notes", golden.get("notes"), new.get("notes"))
 
     def section(self, where, title, golden, new):
+        for key in sorted((set(golden) | set(new)) - {"scalars", "tables", "notes"}):
+            self.same(f"{where}: {key}", golden.get(key), new.get(key))
         gsc, nsc = golden.get("scalars", []), new.get("scalars", [])
+        self.unique_ids(f"{where}: scalars", nsc)
+        for t in new.get("tables", []):
+            self.unique_ids(f"{where}: table '{t['name']}' columns", t.get("columns", []))
         if self.same_names(f"{where}: scalar names", [s["name"] for s in gsc], [s["name"] for s in nsc]):
             for g, n in zip(gsc, nsc):
                 at = f"{where}: scalar '{g['name']}'"
                 for key in sorted(set(g) | set(n)):
                     if key != "value":
                         self.same(f"{at} {key}", g.get(key), n.get(key))
-                self.value(f"{at} value", title, [g["name"]], g.get("unit", ""), g.get("value"), n.get("value"))
+                keys = [g["id"], g["name"]] if "id" in g else [g["name"]]
+                self.value(f"{at} value", title, keys, g.get("unit", ""), g.get("value"), n.get("value"))
         gt, nt = golden.get("tables", []), new.get("tables", [])
         if self.same_names(f"{where}: table names", [t["name"] for t in gt], [t["name"] for t in nt]):
             for g, n in zip(gt, nt):
@@ -231,9 +248,10 @@ class Comparison:
                     self.same(f"{where}: table '{g['name']}' {key}", g.get(key), n.get(key))
         self.same_texts(f"{where}: notes", golden.get("notes"), new.get("notes"))
 
-    def table_rows(self, where, section, table, golden, new):
+    def table_rows(self, where, section, table, ids, golden, new):
         """A table's CSV: the header and row count exactly, every cell (numbers within the column's
-        tolerance relative to the largest magnitude in the golden column, text exactly)."""
+        tolerance relative to the largest magnitude in the golden column, text exactly). `ids` are
+        the columns' ids from summary.json (tolerance rules may name a column by id or name)."""
         if not golden or not new:
             self.fail(where, f"golden has {len(golden)} lines, new {len(new)} (expected a header)")
             return
@@ -247,7 +265,8 @@ class Comparison:
             name, unit = (m.group(1), m.group(2)) if m else (column, "")
             values = [to_number(row[c]) if c < len(row) else None for row in golden[1:]]
             scale = max((abs(v) for v in values if v is not None and math.isfinite(v)), default=0.0)
-            tol = self.tolerances.lookup(self.case, section, [f"{table}/{name}"], unit)
+            keys = ([f"{table}/{ids[c]}"] if c < len(ids) and ids[c] else []) + [f"{table}/{name}"]
+            tol = self.tolerances.lookup(self.case, section, keys, unit)
             failed = []
             worst = 0.0
             for r in range(1, len(golden)):
@@ -305,7 +324,8 @@ def compare(case, output, golden_dir, sources, tolerances):
             if not os.path.exists(npath):
                 cmp.fail(f"{section_name(i, g)}: table '{t['name']}'", f"the run wrote no {t['file']}")
                 continue
-            cmp.table_rows(f"{section_name(i, g)}: table '{t['name']}' ({t['file']})", g["title"], t["name"],
+            ids = [c.get("id") for c in t.get("columns", [])]
+            cmp.table_rows(f"{section_name(i, g)}: table '{t['name']}' ({t['file']})", g["title"], t["name"], ids,
                            read_csv(gpath, sources, "golden"), read_csv(npath, sources, "run output"))
     return cmp.problems
 
