@@ -120,6 +120,8 @@ int run_design_command(const design_options& o) {
       satforge::validate_design(s, "design walker");
       rep.sections.push_back(satforge::run_design_walker(s));
     }
+    // The section's machine id is the analysis name a case file uses for the same design.
+    rep.sections.back().id = *o.sso ? "design_sso" : *o.rgt ? "design_rgt" : *o.frozen ? "design_frozen" : "design_walker";
     std::cout << (o.json ? satforge::render_json(rep) : satforge::render_text(rep));
     return 0;
   } catch (const satforge::invalid_input& e) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bindings.hpp"
+#include "satforge/analyses/report_ids.hpp"
 #include "satforge/analyses/run_case.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/io/case_loader.hpp"
@@ -18,16 +19,17 @@ py::object to_python(const report_value& value) {
   return py::str(std::get<std::string>(value));
 }
 
-/// A table as a dict: name, title, columns [(name, unit)], and per column a numpy float array
+/// A table as a dict: name, title, columns [(name, unit)], column_ids, and per column a numpy float array
 /// (numeric columns) or a list of str and float (text or mixed columns).
 py::dict table_to_python(const report_table& table) {
   py::dict out;
   out["name"] = table.name;
   out["title"] = table.title;
-  py::list columns;
+  py::list columns, column_ids;
   py::dict data;
   for (std::size_t c = 0; c < table.columns.size(); ++c) {
     columns.append(py::make_tuple(table.columns[c].name, table.columns[c].unit));
+    column_ids.append(report_id(table.columns[c]));
     // Numeric when every cell is a number (a summary table may mix numbers and "-").
     bool numeric = !table.rows.empty();
     for (const auto& row : table.rows) numeric = numeric && std::holds_alternative<double>(row[c]);
@@ -43,6 +45,7 @@ py::dict table_to_python(const report_table& table) {
     }
   }
   out["columns"] = columns;
+  out["column_ids"] = column_ids;
   out["data"] = data;
   return out;
 }
@@ -54,10 +57,12 @@ py::dict report_to_python(const report& rep) {
   py::list sections;
   for (const report_section& s : rep.sections) {
     py::dict section;
+    section["id"] = report_id(s);
     section["title"] = s.title;
     py::list scalars;
     for (const report_scalar& v : s.scalars) {
       py::dict scalar;
+      scalar["id"] = report_id(v);
       scalar["name"] = v.name;
       scalar["value"] = to_python(v.value);
       scalar["unit"] = v.unit;
@@ -112,8 +117,9 @@ void bind_cases(py::module_& m) {
       },
       py::arg("path"),
       "Runs a case file and returns its report as a dict: title, case_file, notes, and sections\n"
-      "(title, scalars [{name, value, unit, note}], tables {name: {columns [(name, unit)], data\n"
-      "{column: numpy array or list}}}, notes). Units are those of the report (km, km/s, deg, s).");
+      "(id, title, scalars [{id, name, value, unit, note}], tables {name: {columns [(name, unit)],\n"
+      "column_ids, data {column: numpy array or list}}}, notes). Units are those of the report (km,\n"
+      "km/s, deg, s); the ids are the machine ids of summary.json (docs/report-ids.md).");
   m.def(
       "run_case_text",
       [](const std::string& yaml_text, const std::string& name) {

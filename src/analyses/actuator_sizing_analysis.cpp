@@ -120,11 +120,13 @@ report_section analysis_entry<actuator_sizing_settings>::run(const actuator_sizi
     const double torquer = magnetorquer_dipole(torquer_torque, b, analysis.dipole_margin);
     if (label == "model") unloading_dipole_model = u.dipole;
     const std::string note = "B_min " + g4(b) + " T (" + label + ")";
-    section.scalars.push_back({"unloading torque", u.unloading_torque, "N m", "capacity / unloading time (eq. 19)"});
+    section.scalars.push_back({"unloading torque", u.unloading_torque, "N m", "capacity / unloading time (eq. 19)",
+                               "unloading_torque_" + label});
     section.scalars.push_back({"unloading dipole (" + label + " B_min)", u.dipole, "A m^2",
-                               "(disturbance + unloading torque) / B_min (eq. 20), " + note});
+                               "(disturbance + unloading torque) / B_min (eq. 20), " + note,
+                               "unloading_dipole_" + label});
     section.scalars.push_back({"magnetorquer dipole, axes without a wheel (" + label + " B_min)", torquer, "A m^2",
-                               "(" + torquer_source + ") / B_min (eq. 18), " + note});
+                               "(" + torquer_source + ") / B_min (eq. 18), " + note, "magnetorquer_dipole_" + label});
     table.rows.push_back({"unloading dipole (" + label + ")", b, u.dipole, given_or_dash(analysis.magnetorquer_dipole),
                           std::string("A m^2")});
     table.rows.push_back({"dipole for the axes without a wheel (" + label + ")", b, torquer,

@@ -116,7 +116,7 @@ class sgp4_case_propagator final : public case_propagator {
     const double n_brouwer = brouwer_from_kozai_mean_motion(set.mean_motion_rev_day * 2.0 * pi / 86400.0, set.eccentricity,
                                                             set.inclination_deg * deg, sgp4_mean_motion_gravity(gravity));
     d.scalars.push_back({"mean motion (Brouwer)", n_brouwer * 86400.0 / (2.0 * pi), "rev/day", "Spacetrack Report #3 sec. 6"});
-    d.scalars.push_back({"B*", set.bstar, "1/Earth radii", "TLE"});
+    d.scalars.push_back({"B*", set.bstar, "1/Earth radii", "TLE", "bstar"});
     d.notes.push_back("SGP4 states are TEME, converted to GCRF through PEF and ITRF (GMST 1982, polar motion; "
                       "AIAA 2006-6753 appendix C) with the case's Earth orientation parameters.");
   }

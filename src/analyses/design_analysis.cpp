@@ -130,7 +130,8 @@ report_section run_design_sso(const design_sso_settings& s, const epoch& at) {
   }
   const j2_secular_rates r = brouwer_secular_rates(m, earth);
   out.scalars.push_back({"altitude (a - R)", (m.semi_major_axis - constants::earth_radius) / km, "km",
-                         given(s.altitude) ? "given" : "solved: dW/dt = 360 deg/sidereal year with the J2^2 node term"});
+                         given(s.altitude) ? "given" : "solved: dW/dt = 360 deg/sidereal year with the J2^2 node term",
+                         "altitude"});
   out.scalars.push_back({"semi-major axis", m.semi_major_axis / km, "km", theory});
   out.scalars.push_back({"eccentricity", m.eccentricity, "", "given"});
   out.scalars.push_back({"inclination", m.inclination / deg, "deg",
@@ -191,7 +192,7 @@ report_section run_design_rgt(const design_rgt_settings& s) {
   }
   if (list.size() == 1) {
     const repeat_ground_track& r = list.front();
-    out.scalars.push_back({"altitude (a - R)", r.altitude / km, "km", "k T_nodal = m T_nodal_day"});
+    out.scalars.push_back({"altitude (a - R)", r.altitude / km, "km", "k T_nodal = m T_nodal_day", "altitude"});
     out.scalars.push_back({"inclination", r.inclination / deg, "deg", s.sun_synchronous ? "sun-synchronous" : "given"});
     out.scalars.push_back({"nodal period", r.nodal_period / 60.0, "min", "2 pi / (dM/dt + dw/dt)"});
     out.scalars.push_back({"nodal day", r.nodal_day / 3600.0, "h", "2 pi / (omega_earth - dW/dt)"});

@@ -9,6 +9,7 @@
 
 #include "satforge/analyses/initial_state.hpp"
 #include "satforge/analyses/case_trajectory.hpp"
+#include "satforge/analyses/report_ids.hpp"
 #include "settings_checks.hpp"
 #include "satforge/attitude/torque_statistics.hpp"
 #include "satforge/attitude/worst_case_torques.hpp"
@@ -225,9 +226,10 @@ report_section analysis_entry<disturbance_torques_settings>::run(const disturban
     report_table table;
     table.name = "worst_case_torques";
     table.title = "Worst-case disturbance torques (hand budget)";
-    table.columns = {{"torque", ""},         {"force", "N"},       {"area", "m^2"},
-                     {"arm", "cm"},          {"torque", "N m"},    {"panel model |arm x F|", "N m"},
-                     {"published", "N m"},   {"computed / published", ""}};
+    table.columns = {{"torque", "", "source"}, {"force", "N"},       {"area", "m^2"},
+                     {"arm", "cm"},          {"torque", "N m"},
+                     {"panel model |arm x F|", "N m", "panel_model_torque"},
+                     {"published", "N m"},   {"computed / published", "", "computed_over_published"}};
     for (const worst_case_torque* w : {&budget.aerodynamic, &budget.solar_radiation, &budget.gravity_gradient, &budget.magnetic}) {
       report_value published = std::string("-"), ratio = std::string("-");
       for (const auto& [name, value] : analysis.compare) {
@@ -280,7 +282,8 @@ report_section analysis_entry<disturbance_torques_settings>::run(const disturban
     summary.name = "torque_statistics";
     summary.title = "Torque statistics per body axis over " + std::to_string(static_cast<int>(std::floor(analysis.orbits + 1e-9))) +
                     " whole orbits";
-    summary.columns = {{"torque", ""}, {"axis", ""}, {"max |T|", "N m"}, {"RMS", "N m"}, {"secular torque", "N m"},
+    summary.columns = {{"torque", "", "source"}, {"axis", ""}, {"max |T|", "N m", "max_abs"}, {"RMS", "N m"},
+                       {"secular torque", "N m"},
                        {"secular momentum per orbit", "N m s"}, {"cyclic momentum", "N m s"}};
     const std::pair<const char*, const std::vector<vec3>*> parts[] = {
         {"aerodynamic", &h.aerodynamic}, {"solar radiation", &h.solar_radiation}, {"gravity gradient", &h.gravity_gradient},
@@ -291,7 +294,8 @@ report_section analysis_entry<disturbance_torques_settings>::run(const disturban
         summary.rows.push_back({std::string(name), std::string(1, "xyz"[i]), st.max_abs(i), st.rms(i), st.secular_torque(i),
                                 st.secular_momentum_per_orbit(i), st.cyclic_momentum(i)});
       }
-      section.scalars.push_back({std::string(name) + " max |T|", st.max_magnitude, "N m", "over every sample"});
+      section.scalars.push_back({std::string(name) + " max |T|", st.max_magnitude, "N m", "over every sample",
+                                 derive_report_id(name) + "_max_magnitude"});
       if (std::string(name) == "total") result.total = st;
     }
     section.tables.push_back(std::move(summary));
@@ -301,7 +305,7 @@ report_section analysis_entry<disturbance_torques_settings>::run(const disturban
     series.columns = {{"time", "s"}, {"aero x", "N m"}, {"aero y", "N m"}, {"aero z", "N m"}, {"srp x", "N m"},
                       {"srp y", "N m"}, {"srp z", "N m"}, {"gg x", "N m"}, {"gg y", "N m"}, {"gg z", "N m"},
                       {"mag x", "N m"}, {"mag y", "N m"}, {"mag z", "N m"}, {"density", "kg/m^3"},
-                      {"sunlit fraction", ""}, {"|B|", "T"}};
+                      {"sunlit fraction", ""}, {"|B|", "T", "field_magnitude"}};
     for (std::size_t k = 0; k < h.times.size(); ++k) {
       series.rows.push_back({h.times[k], h.aerodynamic[k].x(), h.aerodynamic[k].y(), h.aerodynamic[k].z(),
                              h.solar_radiation[k].x(), h.solar_radiation[k].y(), h.solar_radiation[k].z(),

@@ -309,12 +309,14 @@ report_section analysis_entry<impacts_analysis_settings>::run(const impacts_anal
   t.name = "impact_checks";
   t.title = "Kinetic energy against the impact strength; expected impacts over the mission";
   t.columns = {{"particle", ""}, {"mass", "g"}, {"diameter", "cm"}, {"speed", "km/s"}, {"kinetic energy", "J"},
-               {"strength / energy", ""}, {"withstood", ""}, {"meteoroids >= mass", ""}, {"debris >= diameter", ""},
+               {"strength / energy", "", "strength_over_energy"}, {"withstood", ""},
+               {"meteoroids >= mass", "", "expected_meteoroid_impacts"}, {"debris >= diameter", "", "expected_debris_impacts"},
                {"P(no impact)", ""}};
   single_wall_target wall;
   wall.thickness = p.wall_thickness;
   if (p.wall_thickness > 0.0) t.columns.push_back({"critical diameter (Al wall)", "cm"});
   for (const impact_particle_settings& particle : p.particles) {
+    const std::string n = std::to_string(&particle - p.particles.data() + 1);  // 1-based: the scalar ids' suffix
     const double density = particle.density > 0.0 ? particle.density : 2500.0;
     const double mass = particle.mass > 0.0 ? particle.mass : sphere_mass(particle.diameter, particle.density);
     const double diameter = particle.diameter > 0.0 ? particle.diameter : sphere_diameter(mass, density);
@@ -336,11 +338,12 @@ report_section analysis_entry<impacts_analysis_settings>::run(const impacts_anal
     t.rows.push_back(std::move(row));
     section.scalars.push_back({"kinetic energy (" + particle.name + ")", c.kinetic_energy, "J",
                                std::string(c.withstood() ? "below" : "ABOVE") + " the impact strength, strength / energy " +
-                                   case_rules::number_text(std::round(c.margin() * 1e4) / 1e4)});
+                                   case_rules::number_text(std::round(c.margin() * 1e4) / 1e4), "kinetic_energy_" + n});
     section.scalars.push_back({"expected impacts (" + particle.name + ")", n_met + n_deb, "",
                                std::string("meteoroids >= its mass") + (has_debris ? " + debris >= its diameter" : "") +
-                                   ", over the mission on the area"});
-    section.scalars.push_back({"P(no impact) (" + particle.name + ")", probability_of_no_impact(n_met + n_deb), "", "Poisson"});
+                                   ", over the mission on the area", "expected_impacts_" + n});
+    section.scalars.push_back({"P(no impact) (" + particle.name + ")", probability_of_no_impact(n_met + n_deb), "", "Poisson",
+                               "p_no_impact_" + n});
   }
   section.tables.push_back(std::move(t));
   section.notes.push_back("Energy check E = m v^2/2 <= impact strength (microsatellite study, section C, eq. 3); "

@@ -3,6 +3,7 @@
 
 #include "satforge/analyses/analysis_context.hpp"
 #include "satforge/analyses/analysis_registry.hpp"
+#include "satforge/analyses/report_ids.hpp"
 #include "satforge/version.hpp"
 
 namespace satforge {
@@ -22,6 +23,7 @@ report run_case(const case_settings& settings) {
     const analysis_settings& analysis = settings.analyses[index];
     context.begin(analysis, index);
     out.sections.push_back(run_analysis(analysis, context));
+    out.sections.back().id = std::string(analysis.type());
     // Table names are file names (CSV): an analysis listed twice gets "_<its index>" on a name
     // an earlier section already uses.
     for (report_table& table : out.sections.back().tables) {
@@ -35,6 +37,7 @@ report run_case(const case_settings& settings) {
   out.notes.push_back(std::string("satforge ") + version_string + ", epoch " +
                       settings.start.to_iso8601(time_scale::utc, 3));
   for (const std::string& d : settings.defaults_applied) out.notes.push_back(d);
+  check_report_ids(out);
   return out;
 }
 

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../analyses/case_rules.hpp"
+#include "satforge/analyses/report_ids.hpp"
 #include "satforge/core/errors.hpp"
 
 namespace satforge {
@@ -259,22 +260,25 @@ std::string render_markdown(const report& r) {
 }
 
 std::string render_json(const report& r) {
+  check_report_ids(r);
   json_object j;
   j["title"] = r.title;
   j["case_file"] = r.case_file;
   j["sections"] = json_object::array();
   for (const report_section& s : r.sections) {
     json_object js;
+    js["id"] = report_id(s);
     js["title"] = s.title;
     js["scalars"] = json_object::array();
     for (const auto& sc : s.scalars) {
-      js["scalars"].push_back({{"name", sc.name}, {"value", json_value(sc.value)}, {"unit", sc.unit}, {"note", sc.note}});
+      js["scalars"].push_back(
+          {{"id", report_id(sc)}, {"name", sc.name}, {"value", json_value(sc.value)}, {"unit", sc.unit}, {"note", sc.note}});
     }
     js["tables"] = json_object::array();
     for (const report_table& t : s.tables) {
       check_table(t);
       json_object columns = json_object::array();
-      for (const auto& c : t.columns) columns.push_back({{"name", c.name}, {"unit", c.unit}});
+      for (const auto& c : t.columns) columns.push_back({{"id", report_id(c)}, {"name", c.name}, {"unit", c.unit}});
       js["tables"].push_back({{"name", t.name}, {"title", t.title}, {"file", t.name + ".csv"}, {"rows", t.rows.size()},
                               {"columns", columns}});
     }

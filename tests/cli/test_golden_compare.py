@@ -105,6 +105,9 @@ def test_a_scalar_within_its_tolerance_passes(run, capsys):
     ("case note", lambda s: s["notes"].__setitem__(1, s["notes"][1].replace("(default)", "(given)"))),
     ("version note's epoch", lambda s: s["notes"].__setitem__(0, s["notes"][0].replace("2005", "2006"))),
     ("title", lambda s: s.update(title="demo")),
+    ("scalar id", lambda s: scalar(s, "duration").update(id="span")),
+    ("column id", lambda s: s["sections"][0]["tables"][0]["columns"][1].update(id="epoch")),
+    ("section id", lambda s: s["sections"][0].update(id="kepler")),
 ])
 def test_every_structural_or_text_change_fails(run, capsys, what, change):
     out, _ = run
@@ -112,6 +115,23 @@ def test_every_structural_or_text_change_fails(run, capsys, what, change):
     code, printed = compare(run, capsys)
     assert code == 1, f"{what}: {printed.out}"
     assert "(compared exactly)" in printed.out or "tolerance" in printed.out
+
+
+def test_a_repeated_id_fails(run, capsys):
+    out, _ = run
+    edit_summary(out, lambda s: scalar(s, "output step").update(id="duration"))
+    code, printed = compare(run, capsys)
+    assert code == 1
+    assert 'scalars: id "duration" is used by ["duration", "output step"] (ids must be unique)' in printed.out
+
+
+def test_a_tolerance_rule_may_name_a_field_by_id(run, capsys, tmp_path):
+    out, _ = run
+    edit_summary(out, lambda s: scalar(s, "orbital period").update(value=scalar(s, "orbital period")["value"] + 1e-6))
+    path = tmp_path / "tolerances.json"
+    path.write_text(json.dumps({"rules": [{"field": "orbital_period", "unit": "min", "abs": 1e-5, "why": "test"}]}))
+    assert compare(run, capsys)[0] == 1
+    assert compare(run, capsys, "--tolerances", str(path))[0] == 0
 
 
 def test_a_csv_cell_beyond_its_tolerance_fails_naming_table_column_and_row(run, capsys):

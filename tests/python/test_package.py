@@ -40,6 +40,19 @@ def test_run_case_returns_tables_as_numpy():
     assert r.min() >= 6878.137 * (1 - 0.001) - 1e-6 and r.max() <= 6878.137 * (1 + 0.001) + 1e-6
 
 
+def test_run_case_gives_the_machine_ids_of_summary_json():
+    # docs/report-ids.md: the section id is the analysis name, scalar and column ids derived from
+    # the display names ("semi-major axis" -> "semi_major_axis", "epoch (UTC)" -> "epoch_utc").
+    section = satforge.run_case(str(DEMO))["sections"][0]
+    assert section["id"] == "propagate"
+    scalars = {s["id"]: s for s in section["scalars"]}
+    assert scalars["semi_major_axis"]["name"] == "semi-major axis"
+    assert scalars["orbital_period"]["unit"] == "min"
+    table = section["tables"]["state_gcrf"]
+    assert table["column_ids"] == ["time", "epoch_utc", "x", "y", "z", "vx", "vy", "vz"]
+    assert len(table["column_ids"]) == len(table["columns"])
+
+
 def test_invalid_case_raises_value_error_with_location(tmp_path):
     case = tmp_path / "bad.yaml"
     case.write_text("name: x\nepoch: 2005-01-01T00:00:00Z\norbit:\n  keplerian:\n"

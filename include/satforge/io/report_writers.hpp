@@ -20,9 +20,12 @@ std::string render_text(const report& r);
 /// The same content as Markdown (headings, pipe tables, bullet notes).
 std::string render_markdown(const report& r);
 
-/// summary.json: {"title", "case_file", "sections": [{"title", "scalars": [{"name", "value",
-/// "unit", "note"}], "tables": [{"name", "title", "file", "rows", "columns": [{"name", "unit"}]}],
-/// "notes"}], "notes"}. Scalar values are JSON numbers (null if not finite) or strings.
+/// summary.json: {"title", "case_file", "sections": [{"id", "title", "scalars": [{"id", "name",
+/// "value", "unit", "note"}], "tables": [{"name", "title", "file", "rows", "columns": [{"id",
+/// "name", "unit"}]}], "notes"}], "notes"}. Scalar values are JSON numbers (null if not finite) or
+/// strings. Each "id" is the entry's machine id (report_ids.hpp: explicit, or derived from the
+/// display name); a table's machine id is its name. Throws std::logic_error if the ids are not
+/// valid and unique (check_report_ids).
 std::string render_json(const report& r);
 
 /// One table as CSV (RFC 4180 quoting): a header of "name [unit]" per column ("name" alone for

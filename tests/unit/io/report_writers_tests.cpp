@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "satforge/analyses/report_ids.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/io/report_writers.hpp"
 
@@ -133,6 +134,42 @@ TEST_CASE("json: values that are not finite become null", "[io][writers]") {
   r.title = "t";
   r.sections.push_back({"s", {{"bad", std::numeric_limits<double>::quiet_NaN(), "", ""}}, {}, {}});
   CHECK(nlohmann::json::parse(render_json(r)).at("sections").at(0).at("scalars").at(0).at("value").is_null());
+}
+
+TEST_CASE("json: machine ids of sections, scalars and columns, explicit or derived", "[io][writers]") {
+  report r = sample_report();
+  r.sections[0].scalars[2].id = "gm";  // "GM" would derive "gm" too: the explicit id is written as given
+  r.sections[0].scalars[3].id = "small_torque";
+  r.sections[0].tables[1].columns[1].id = "position_x";
+  const auto j = nlohmann::json::parse(render_json(r));
+  const auto& sec = j.at("sections").at(0);
+  CHECK(sec.at("id") == "orbit");  // no id set: derived from the title
+  CHECK(sec.at("scalars").at(0).at("id") == "semi_major_axis");
+  CHECK(sec.at("scalars").at(2).at("id") == "gm");
+  CHECK(sec.at("scalars").at(3).at("id") == "small_torque");
+  CHECK(sec.at("scalars").at(3).at("name") == "small");  // the display name is kept
+  CHECK(sec.at("tables").at(1).at("columns").at(0).at("id") == "t");
+  CHECK(sec.at("tables").at(1).at("columns").at(1).at("id") == "position_x");
+  CHECK(sec.at("tables").at(1).at("columns").at(1).at("name") == "x");
+  r.sections[0].id = "propagate";
+  CHECK(nlohmann::json::parse(render_json(r)).at("sections").at(0).at("id") == "propagate");
+  r.sections[0].scalars[1].id = "semi_major_axis";
+  CHECK_THROWS_WITH(render_json(r), Contains("scalar id 'semi_major_axis' is used by 'semi-major axis' [km] (scalar 0) "
+                                             "and 'period' [s] (scalar 1)"));
+}
+
+TEST_CASE("ids change nothing in text, Markdown and CSV", "[io][writers]") {
+  const report plain = sample_report();
+  report with_ids = plain;
+  with_ids.sections[0].id = "propagate";
+  for (auto& sc : with_ids.sections[0].scalars) sc.id = "id_of_" + derive_report_id(sc.name);
+  for (auto& t : with_ids.sections[0].tables) {
+    for (auto& c : t.columns) c.id = "column_" + derive_report_id(c.name);
+  }
+  CHECK(render_text(with_ids) == render_text(plain));
+  CHECK(render_markdown(with_ids) == render_markdown(plain));
+  CHECK(render_csv(with_ids.sections[0].tables[1]) == render_csv(plain.sections[0].tables[1]));
+  CHECK(render_json(with_ids) != render_json(plain));
 }
 
 TEST_CASE("text: scalars, tables and notes", "[io][writers]") {

@@ -1990,8 +1990,9 @@ def rotation_matrix(from_frame: str | Frame, to_frame: str | Frame, epoch: Epoch
 def run_case(path: str) -> dict:
     """
     Runs a case file and returns its report as a dict: title, case_file, notes, and sections
-    (title, scalars [{name, value, unit, note}], tables {name: {columns [(name, unit)], data
-    {column: numpy array or list}}}, notes). Units are those of the report (km, km/s, deg, s).
+    (id, title, scalars [{id, name, value, unit, note}], tables {name: {columns [(name, unit)],
+    column_ids, data {column: numpy array or list}}}, notes). Units are those of the report (km,
+    km/s, deg, s); the ids are the machine ids of summary.json (docs/report-ids.md).
     """
 def run_case_text(yaml_text: str, name: str = '<python>') -> dict:
     """
