@@ -5,6 +5,7 @@
 
 #include "satforge/bodies/shadow.hpp"
 #include "satforge/core/constants.hpp"
+#include "satforge/core/errors.hpp"
 #include "satforge/frames/geodetic.hpp"
 
 namespace satforge {
@@ -38,13 +39,17 @@ orbit_event altitude_event(double height, const eop_table& eop, event_direction 
   return e;
 }
 
-orbit_event eclipse_event(bool umbra, std::function<vec3(const epoch&)> sun, event_direction direction) {
+orbit_event eclipse_event(bool umbra, std::function<vec3(const epoch&)> sun, event_direction direction,
+                          double earth_radius) {
+  if (!(earth_radius > 0.0) || !std::isfinite(earth_radius)) {
+    throw invalid_input("eclipse event: earth_radius " + std::to_string(earth_radius) + " m: expected a radius > 0");
+  }
   orbit_event e;
   e.name = umbra ? "umbra" : "penumbra";
   e.direction = direction;
-  e.g = [umbra, sun = std::move(sun)](const epoch& t, const cartesian_state& s, double) {
+  e.g = [umbra, sun = std::move(sun), earth_radius](const epoch& t, const cartesian_state& s, double) {
     const vec3 r_sun = sun(t);
-    return umbra ? umbra_g(s.r, r_sun) : penumbra_g(s.r, r_sun);
+    return umbra ? umbra_g(s.r, r_sun, earth_radius) : penumbra_g(s.r, r_sun, earth_radius);
   };
   return e;
 }

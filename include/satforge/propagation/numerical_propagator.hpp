@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "satforge/bodies/ephemeris_settings.hpp"
 #include "satforge/core/constants.hpp"
 #include "satforge/forces/force_model_set.hpp"
 #include "satforge/frames/earth_orientation_cache.hpp"
@@ -119,14 +120,23 @@ class environment_provider {
   std::function<vec3(const epoch&)> m_sun, m_moon;
 };
 
-/// Source of the Sun and Moon positions.
-enum class ephemeris_source {
-  de421,     ///< the shipped JPL DE421 extract (1999-12-28 to 2050), at TDB from a fast series (< 1e-5 s)
-  analytic,  ///< Montenbruck & Gill low-precision series (Sun ~1 arcmin, Moon ~5 arcmin)
-};
-
-/// An environment with the given EOP table (empty: zero EOP) and Sun/Moon ephemerides.
+/// An environment with the given EOP table (empty: zero EOP) and Sun/Moon ephemerides
+/// (ephemeris_source::file needs a path: use the ephemeris_settings overload).
 environment_provider make_environment(const eop_table& eop, ephemeris_source ephemeris = ephemeris_source::de421);
+
+/// An environment with the given EOP table and the Sun and Moon of `ephemeris` (bodies/
+/// ephemeris_settings.hpp; a JPL file is read now, its positions evaluated at TDB from the fast
+/// series, < 1e-5 s). Throws invalid_input naming `ephemeris.where` (when known), the key
+/// forces.ephemeris and the file when the file cannot be read or is not an SPK file from which
+/// the geocentric Sun and Moon follow.
+environment_provider make_environment(const eop_table& eop, const ephemeris_settings& ephemeris);
+
+/// As make_environment(eop, ephemeris), and when `requirements` (force_requirement flags, e.g.
+/// a force model's requirements()) include the Sun or the Moon, a JPL ephemeris must cover
+/// [from, to]: else invalid_input naming the location, the file, its coverage and the span, before
+/// anything is propagated.
+environment_provider make_environment(const eop_table& eop, const ephemeris_settings& ephemeris, unsigned requirements,
+                                      const epoch& from, const epoch& to);
 
 /// The propagator over a force model type (composite<...> or force_model_set).
 template <class Forces>

@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 
+#include "satforge/core/constants.hpp"
 #include "satforge/frames/earth_orientation_cache.hpp"
 #include "satforge/frames/local_orbital.hpp"
 #include "satforge/propagation/numerical_propagator.hpp"
@@ -21,11 +22,14 @@ orbit_event apsis_event(event_direction direction = event_direction::both);
 /// it). Uses its own interpolated Earth orientation over `eop`.
 orbit_event altitude_event(double height, const eop_table& eop = {}, event_direction direction = event_direction::both);
 
-/// Eclipse by the Earth (sphere of constants::earth_radius): umbra (g = umbra_g) or penumbra
-/// (g = penumbra_g, bodies/shadow.hpp); decreasing = entry, increasing = exit. `sun` gives the
-/// geocentric Sun in GCRF [m].
+/// Eclipse by the Earth, a sphere of `earth_radius` [m] (default constants::earth_radius,
+/// 6378136.3 m; Orekit's default sphere is 6378137 m, which moves LEO eclipse times by ~0.2 ms;
+/// use the SRP term's radius, srp_settings::earth_radius, so that the events and the shadow of
+/// the force model agree): umbra (g = umbra_g) or penumbra (g = penumbra_g, bodies/shadow.hpp);
+/// decreasing = entry, increasing = exit. `sun` gives the geocentric Sun in GCRF [m].
 orbit_event eclipse_event(bool umbra, std::function<vec3(const epoch&)> sun,
-                          event_direction direction = event_direction::both);
+                          event_direction direction = event_direction::both,
+                          double earth_radius = constants::earth_radius);
 
 /// An instant: g = t - at [s].
 orbit_event date_event(const epoch& at);
