@@ -1,6 +1,7 @@
 /// @file force_factory.cpp  Settings -> force_model_set (force_factory.hpp).
 #include "satforge/forces/force_factory.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -87,6 +88,14 @@ built_force_model make_force_model(const force_settings& forces, const spacecraf
     srp.reflectivity_coefficient = spacecraft.reflectivity_coefficient;
     srp.area = spacecraft.srp_area;
     srp.moon_shadow = forces.srp.moon_shadow;
+    if (!(forces.srp.solar_pressure >= 0.0) || !std::isfinite(forces.srp.solar_pressure))
+      throw invalid_input("forces.srp.solar_pressure: value " + format("%g", forces.srp.solar_pressure) +
+                          " N/m^2: expected a pressure >= 0, e.g. 4.56e-6 N/m^2");
+    if (!(forces.srp.earth_radius > 0.0) || !std::isfinite(forces.srp.earth_radius))
+      throw invalid_input("forces.srp.earth_radius: value " + format("%g", forces.srp.earth_radius) +
+                          " m: expected a radius > 0, e.g. 6378137 m");
+    srp.pressure_at_1au = forces.srp.solar_pressure;
+    srp.occulting_radius = forces.srp.earth_radius;
     if (forces.srp.shadow == "none") srp.shadow = shadow_model::none;
     else if (forces.srp.shadow == "cylindrical") srp.shadow = shadow_model::cylindrical;
     else if (forces.srp.shadow == "conical") srp.shadow = shadow_model::conical;
@@ -94,11 +103,16 @@ built_force_model make_force_model(const force_settings& forces, const spacecraf
     out.forces.add(srp);
     out.description.push_back(format("solar radiation pressure: cannonball Cr = %g, A = %g m^2, P(1 AU) = %.6g N/m^2, shadow ",
                                      srp.reflectivity_coefficient, srp.area, srp.pressure_at_1au) +
-                              forces.srp.shadow + (srp.moon_shadow ? " (Earth and Moon)" : " (Earth)"));
+                              forces.srp.shadow + (srp.moon_shadow ? " (Earth and Moon)" : " (Earth)") +
+                              (srp.shadow == shadow_model::none ? std::string()
+                                                                : format(", Earth radius %.10g m", srp.occulting_radius)));
   }
   if (forces.relativity) {
     out.forces.add(relativity_term{out.central_gm});
     out.description.push_back("relativity: Schwarzschild term (IERS 2010 eq. 10.12)");
+  }
+  if (out.forces.requirements() & (needs_sun | needs_moon)) {
+    out.description.push_back("Sun and Moon: " + describe_ephemeris(forces.ephemeris));
   }
   return out;
 }

@@ -12,6 +12,7 @@
 #include "satforge/atmosphere/exponential.hpp"
 #include "satforge/core/data_directory.hpp"
 #include "satforge/forces/drag.hpp"
+#include "satforge/forces/force_factory.hpp"
 #include "satforge/forces/solar_radiation_pressure.hpp"
 #include "satforge/forces/third_body.hpp"
 #include "satforge/propagation/orbit_events.hpp"
@@ -187,23 +188,87 @@ TEST_CASE("event times: ascending nodes and eclipse entry/exit against Orekit") 
     env.fill(c, needs_sun);
     return c.sun_gcrf;
   };
-  orbit_event umbra = eclipse_event(true, sun);
-  orbit_event penumbra = eclipse_event(false, sun);
-  // Orekit's eclipse detector uses the same sphere of 6378137 m
-  umbra.g = [sun](const epoch& t, const cartesian_state& s, double) mutable { return umbra_g(s.r, sun(t), constants::wgs84_a); };
-  penumbra.g = [sun](const epoch& t, const cartesian_state& s, double) mutable { return penumbra_g(s.r, sun(t), constants::wgs84_a); };
+  // Orekit's eclipse detector uses the same sphere of 6378137 m (the events' earth_radius, as
+  // forces.srp.earth_radius gives it); beside them the default sphere (6378136.3 m, EGM96).
+  orbit_event umbra = eclipse_event(true, sun, event_direction::both, constants::wgs84_a);
+  orbit_event penumbra = eclipse_event(false, sun, event_direction::both, constants::wgs84_a);
+  orbit_event umbra_default = eclipse_event(true, sun);
+  orbit_event penumbra_default = eclipse_event(false, sun);
+  umbra_default.name = "umbra (default radius)";
+  penumbra_default.name = "penumbra (default radius)";
   numerical_propagator<force_model_set> propagator(forces, {}, make_environment(shipped_eop()));
-  const auto r = propagator.propagate(start, initial, 100.0, {0.0, 86400.0}, {umbra, penumbra});
+  const auto r = propagator.propagate(start, initial, 100.0, {0.0, 86400.0}, {umbra, penumbra, umbra_default, penumbra_default});
   for (const std::string kind : {"umbra_entry", "umbra_exit", "penumbra_entry", "penumbra_exit"}) {
     const std::vector<double> expected = reference_events("sunmoon_srp_1d", kind);
-    std::vector<double> ours;
     const bool is_umbra = kind.rfind("umbra", 0) == 0, entry = kind.find("entry") != std::string::npos;
-    for (const auto& e : r.events)
-      if ((e.name == "umbra") == is_umbra && e.increasing != entry) ours.push_back(e.t);
-    REQUIRE(ours.size() == expected.size());
-    double worst = 0.0;
-    for (std::size_t k = 0; k < expected.size(); ++k) worst = std::max(worst, std::abs(ours[k] - expected[k]));
-    WARN(kind << " vs Orekit: worst " << worst * 1e3 << " ms over " << expected.size());
-    CHECK(worst < 0.01);  // issue acceptance: < 10 ms
+    for (const std::string suffix : {"", " (default radius)"}) {
+      std::vector<double> ours;
+      for (const auto& e : r.events)
+        if (e.name == (is_umbra ? "umbra" : "penumbra") + suffix && e.increasing != entry) ours.push_back(e.t);
+      REQUIRE(ours.size() == expected.size());
+      double worst = 0.0;
+      for (std::size_t k = 0; k < expected.size(); ++k) worst = std::max(worst, std::abs(ours[k] - expected[k]));
+      WARN(kind << suffix << " vs Orekit: worst " << worst * 1e3 << " ms over " << expected.size());
+      CHECK(worst < 0.01);  // issue acceptance: < 10 ms
+      // With Orekit's sphere the times agree to 0.004 ms (measured); the default sphere, 0.7 m
+      // smaller, moves them by 0.29 ms (tests/unit/propagation/test_ephemeris_and_shadow_radius.cpp).
+      if (suffix.empty()) CHECK(worst < 1e-4);
+    }
   }
+}
+
+TEST_CASE("Orekit's SRP constants from force settings (forces.srp solar_pressure, earth_radius) reproduce its run") {
+  // The case-file form of orekit_srp(): what a user writes to compare with Orekit's defaults.
+  force_settings f;
+  f.gravity = {"egm96", 8, 8};
+  f.third_bodies = {"sun", "moon"};
+  f.srp.enabled = true;
+  f.srp.shadow = "conical";
+  f.srp.solar_pressure = 4.56e-6 * std::pow(149597870000.0 / constants::au, 2);  // 4.56e-6 at Orekit's D_REF
+  f.srp.earth_radius = constants::wgs84_a;
+  spacecraft_settings sc;
+  sc.mass = 100.0;
+  sc.srp_area = 1.0;
+  sc.reflectivity_coefficient = 1.3;
+  const double with_settings = worst_position_error("sunmoon_srp_1d", make_force_model(f, sc).forces, {});
+  force_model_set forces = field(8, 8);
+  forces.add(third_body_term{third_body_id::sun, constants::sun_gm});
+  forces.add(third_body_term{third_body_id::moon, constants::moon_gm});
+  forces.add(orekit_srp());
+  CHECK(with_settings == Approx(worst_position_error("sunmoon_srp_1d", forces, {})).epsilon(1e-9));
+  CHECK(with_settings < 0.25);
+  // What satforge's defaults (1361 W/m^2 / c = 4.5398e-6 N/m^2, 0.44 % less; 6378136.3 m) change,
+  // each alone, against the SRP displacement itself (the run without SRP), at 1e-8 m tolerance:
+  // at the default 1e-5 m two runs whose shadow restarts differ by 0.3 ms differ by ~2.5 cm of
+  // integration error, which would hide the radius's effect.
+  const reference ref = read_reference("sunmoon_srp_1d");
+  auto run = [&](double pressure, double radius, bool srp) {
+    force_settings settings = f;
+    settings.srp.enabled = srp;
+    settings.srp.solar_pressure = pressure;
+    settings.srp.earth_radius = radius;
+    numerical_propagator_settings tight;
+    tight.position_tolerance = 1e-8;
+    numerical_propagator<force_model_set> propagator(make_force_model(settings, sc).forces, tight, make_environment(shipped_eop()));
+    return propagator.propagate(start, initial, 100.0, ref.t).states_gcrf;
+  };
+  const srp_settings defaults;
+  const auto orekit = run(f.srp.solar_pressure, f.srp.earth_radius, true);
+  const auto pressure = run(defaults.solar_pressure, f.srp.earth_radius, true);
+  const auto radius = run(f.srp.solar_pressure, defaults.earth_radius, true);
+  const auto without = run(f.srp.solar_pressure, f.srp.earth_radius, false);
+  double pressure_effect = 0.0, radius_effect = 0.0, srp_effect = 0.0;
+  for (std::size_t k = 0; k < ref.t.size(); ++k) {
+    pressure_effect = std::max(pressure_effect, (orekit[k].r - pressure[k].r).norm());
+    radius_effect = std::max(radius_effect, (orekit[k].r - radius[k].r).norm());
+    srp_effect = std::max(srp_effect, (orekit[k].r - without[k].r).norm());
+  }
+  WARN("8x8 + Sun + Moon + SRP 1 day: vs Orekit worst " << with_settings << " m with Orekit's SRP constants; "
+       << "satforge's default pressure moves the orbit by " << pressure_effect << " m, its default shadow radius by "
+       << radius_effect << " m (the SRP itself: " << srp_effect << " m)");
+  // The pressure enters linearly: its effect is 0.44 % of the SRP displacement (measured 5.2 cm).
+  CHECK(pressure_effect == Approx((1.0 - defaults.solar_pressure / f.srp.solar_pressure) * srp_effect).epsilon(0.05));
+  // The radius: 0.3 ms more or less of SRP at each of ~31 shadow crossings, ~2e-11 m/s each;
+  // grown along track over the day, ~1e-4 m (measured 0.22 mm).
+  CHECK(radius_effect < 1e-3);
 }

@@ -17,8 +17,13 @@
 /// Frames: M&G work in the true-of-date frame; here the bulge rotation (+30 deg) is about the
 /// ITRF z axis, which differs from the true pole only by polar motion (< 1"), so this is their
 /// form. (Rotating about the GCRF z axis instead would put the apex ~0.3 deg off in 2026.) The
-/// Sun is sun_position_low_precision (M&G eqs. 3.38-3.45, worst 0.6' in direction), rotated
-/// into ITRF with an owned earth_orientation_cache.
+/// Sun: in the drag force term (forces/drag.hpp), the propagation's own (its ephemeris, by
+/// default DE421, rotated into ITRF with its Earth orientation), through
+/// density(t, r_itrf, sun_itrf); in the standalone density(t, r_itrf) (the Python and analysis
+/// API), sun_position_low_precision (M&G eqs. 3.38-3.45, worst 0.6' in direction) rotated into
+/// ITRF with an owned earth_orientation_cache: the two differ by up to 8.6e-5 relative in density
+/// (measured over a day at 500 km, tests/unit/forces/test_force_constants.cpp; with Orekit's DE440
+/// Sun the DE421 one agrees far closer, tests/validation/test_harris_priester_sun.cpp).
 ///
 /// Validity: heights from the first to the last row (100 to 1000 km for M&G's table). Below the
 /// first row density() throws domain_error (as Orekit's HarrisPriester); above the last it is 0
@@ -83,6 +88,14 @@ class harris_priester_atmosphere {
 
   /// Density [kg/m^3] at `t` and the ITRF position [m] (Sun from sun_position_low_precision).
   double density(const epoch& t, const vec3& r_itrf) const;
+
+  /// Density [kg/m^3] at the ITRF position [m] with the Sun at `sun_itrf` [m, ITRF] given by the
+  /// caller (the drag term passes its environment's Sun); density_with_sun (the model is static:
+  /// `t` is not used).
+  double density(const epoch& t, const vec3& r_itrf, const vec3& sun_itrf) const {
+    (void)t;
+    return density_with_sun(r_itrf, sun_itrf);
+  }
 
   /// Unit vector towards the bulge apex, in the frame of `sun` (ITRF: rotated by +30 deg about z).
   static vec3 bulge_apex_direction(const vec3& sun);

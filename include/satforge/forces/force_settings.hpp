@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "satforge/bodies/ephemeris_settings.hpp"
+#include "satforge/core/constants.hpp"
+
 namespace satforge {
 
 /// Earth gravity.
@@ -27,6 +30,15 @@ struct srp_settings {
   bool enabled = false;
   std::string shadow = "conical";  ///< "none", "cylindrical" or "conical" (with penumbra)
   bool moon_shadow = false;        ///< also the Moon's conical shadow
+  /// Radiation pressure on a perfect absorber at 1 au (constants::au) [N/m^2]: the total solar
+  /// irradiance over c. Default constants::solar_pressure_1au = 1361 W/m^2 / c = 4.5398e-6 N/m^2
+  /// (IAU 2015 B3); Orekit's default is 4.56e-6 N/m^2 (at 149597870000 m, 9.4e-9 from the au),
+  /// the older flux 1367 W/m^2 gives 4.5598e-6 N/m^2.
+  double solar_pressure = constants::solar_pressure_1au;
+  /// Radius of the Earth sphere of the shadow [m], for the SRP shadow function and the eclipse
+  /// events (orbit_events.hpp). Default constants::earth_radius (6378136.3 m, EGM96); Orekit's
+  /// spherical Earth is 6378137 m (WGS-84 a).
+  double earth_radius = constants::earth_radius;
 };
 
 /// Everything the force model is made of.
@@ -36,6 +48,9 @@ struct force_settings {
   srp_settings srp;
   std::vector<std::string> third_bodies;  ///< of "sun", "moon"
   bool relativity = false;                ///< Schwarzschild term
+  /// The Sun and Moon of the third-body and SRP terms, of the Harris-Priester drag bulge and of
+  /// the eclipse events (given to make_environment, propagation/numerical_propagator.hpp).
+  ephemeris_settings ephemeris;
 };
 
 /// The spacecraft as the orbit's force model sees it (cannonball).

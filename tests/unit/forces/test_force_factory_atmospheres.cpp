@@ -12,6 +12,7 @@
 #include "satforge/atmosphere/nrlmsise00_atmosphere.hpp"
 #include "satforge/atmosphere/space_weather.hpp"
 #include "satforge/atmosphere/jb2008_atmosphere.hpp"
+#include "satforge/bodies/analytic_ephemeris.hpp"
 #include "satforge/core/data_directory.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
@@ -34,6 +35,7 @@ eval_context test_context() {
   c.r = c.gcrf_to_itrf.transpose() * geodetic_to_itrf({20.0 * deg, 1.0, 450e3});
   c.v = vec3(-2000.0, 6000.0, 3600.0);
   c.mass = 80.0;
+  c.sun_gcrf = sun_position_low_precision(c.at);  // Harris-Priester drag takes the context's Sun
   return c;
 }
 
@@ -96,14 +98,16 @@ TEST_CASE("force factory: drag with each atmosphere", "[forces][factory][atmosph
   }
   SECTION("harris_priester, default and given exponent") {
     atmosphere_settings a = air("harris_priester");
-    const double rho4 = harris_priester_atmosphere(4.0).density(c.at, r_itrf);
+    // The drag term's bulge is about the context's Sun (rotated with the context's orientation).
+    const vec3 sun_itrf = c.gcrf_to_itrf * c.sun_gcrf;
+    const double rho4 = harris_priester_atmosphere(4.0).density_with_sun(r_itrf, sun_itrf);
     // between the 440 and 460 km rows of M&G Table 3.8: 7.701e-13 .. 4.355e-12 kg/m^3
     CHECK(rho4 > 7.701e-13);
     CHECK(rho4 < 4.355e-12);
     check_drag("harris_priester", f, rho4, a);
     a.harris_priester_exponent = 6.0;
-    check_drag("harris_priester n = 6", f, harris_priester_atmosphere(6.0).density(c.at, r_itrf), a);
-    CHECK(make_force_model(f, {}, a).description.back().find("n = 6") != std::string::npos);
+    check_drag("harris_priester n = 6", f, harris_priester_atmosphere(6.0).density_with_sun(r_itrf, sun_itrf), a);
+    CHECK(make_force_model(f, {}, a).description.at(1).find("n = 6") != std::string::npos);
     a.harris_priester_exponent = -1.0;
     CHECK_THROWS_AS(make_force_model(f, {}, a), invalid_input);
   }
