@@ -113,6 +113,12 @@ inline constexpr value_range direction_component{-infinity, false, infinity, fal
 inline constexpr value_range any_dipole{-infinity, false, infinity, false, 1.0, "A m^2", "a finite dipole, e.g. 0.1 A m^2"};
 inline constexpr value_range solar_pressure{0.0, false, 1e-3, false, 1.0, "N/m^2",
                                             "a pressure in [0, 1e-3] N/m^2, e.g. 4.56e-6 N/m^2"};
+/// forces.srp.solar_irradiance: the same range as solar_pressure, times c.
+inline constexpr value_range solar_irradiance{0.0, false, 1e-3 * constants::speed_of_light, false, 1.0, "W/m^2",
+                                              "an irradiance in [0, 299792.458] W/m^2 (at 1 au), e.g. 1361 W/m^2"};
+/// forces.srp.earth_radius: the Earth sphere of the shadow models (a range that catches unit slips).
+inline constexpr value_range shadow_earth_radius{6.0e6, false, 7.0e6, false, 1e3, "km",
+                                                 "a radius in [6000, 7000] km, e.g. 6378.137 km"};
 inline constexpr value_range worst_density{0.0, false, infinity, false, 1.0, "kg/m^3",
                                            "a density >= 0 (0: from the atmosphere), e.g. 2.8e-12 kg/m^3"};
 inline constexpr value_range reference_area{0.0, false, infinity, false, 1.0, "m^2",
@@ -209,6 +215,8 @@ inline constexpr std::string_view jb2008_model = "jb2008";
 inline constexpr std::array<std::string_view, 3> shadows{"none", "cylindrical", "conical"};
 /// Third bodies (forces.third_body).
 inline constexpr std::array<std::string_view, 2> third_bodies{"sun", "moon"};
+/// Named ephemerides (forces.ephemeris; else {file: <path>}).
+inline constexpr std::array<std::string_view, 2> ephemerides{"de421", "analytic"};
 /// Analyses a case may list.
 /// Analyses that read the environment's space weather whatever its atmosphere (the atomic-oxygen
 /// fluence from NRLMSISE-00's O density; the debris flux's F10.7 of the year before).

@@ -190,6 +190,12 @@ void validate_forces(const force_settings& f, const input_location& at) {
   if (!rules::is_one_of(f.srp.shadow, rules::shadows)) {
     fail(at, "forces.srp.shadow", quoted(f.srp.shadow), "is not a known shadow model", rules::one_of(rules::shadows));
   }
+  check(at, "forces.srp.solar_pressure", f.srp.solar_pressure, rules::solar_pressure);
+  check(at, "forces.srp.earth_radius", f.srp.earth_radius, rules::shadow_earth_radius);
+  if (f.ephemeris.source == ephemeris_source::file && f.ephemeris.file.empty()) {
+    const input_location& where = f.ephemeris.where.file.empty() ? at : f.ephemeris.where;
+    fail(where, "forces.ephemeris.file", "''", "is empty", "the path of a JPL SPK file");
+  }
   for (std::size_t i = 0; i < f.third_bodies.size(); ++i) {
     const std::string key = "forces.third_body[" + std::to_string(i) + "]";
     if (!rules::is_one_of(f.third_bodies[i], rules::third_bodies)) {
@@ -209,8 +215,10 @@ bool is_default(const force_settings& f) {
   const force_settings d;
   return f.gravity.model == d.gravity.model && f.gravity.degree == d.gravity.degree &&
          f.gravity.order == d.gravity.order && f.drag.enabled == d.drag.enabled && f.srp.enabled == d.srp.enabled &&
-         f.srp.shadow == d.srp.shadow && f.srp.moon_shadow == d.srp.moon_shadow && f.third_bodies == d.third_bodies &&
-         f.relativity == d.relativity;
+         f.srp.shadow == d.srp.shadow && f.srp.moon_shadow == d.srp.moon_shadow &&
+         f.srp.solar_pressure == d.srp.solar_pressure && f.srp.earth_radius == d.srp.earth_radius &&
+         f.third_bodies == d.third_bodies && f.relativity == d.relativity && f.ephemeris.source == d.ephemeris.source &&
+         f.ephemeris.file == d.ephemeris.file;
 }
 
 bool is_default(const spacecraft_settings& sc) {

@@ -136,7 +136,10 @@ report_section run_propagate_analysis(const case_settings& settings,
                                           : equations_form::modified_equinoctial;
     ns.position_tolerance = prop.position_tolerance;
     ns.central_gm = model.central_gm;
-    numerical_propagator<force_model_set> propagator(model.forces, ns, make_environment(eop));
+    numerical_propagator<force_model_set> propagator(
+        model.forces, ns,
+        make_environment(eop, settings.forces.ephemeris, model.forces.requirements(), settings.start,
+                         settings.start + prop.duration));
     const numerical_propagation_result r = propagator.propagate(settings.start, initial, settings.spacecraft.mass, times);
     for (std::size_t k = 0; k < r.times.size(); ++k) {
       orbit.epochs.push_back(settings.start + r.times[k]);

@@ -706,8 +706,8 @@ class case_reader {
     const force_settings defaults;
     std::optional<yaml_map> m;
     if (v && !v->is_null()) {
-      m = v->as_map({"gravity", "drag", "srp", "third_body", "relativity"},
-                    "a map of forces (gravity, drag, srp, third_body, relativity)");
+      m = v->as_map({"gravity", "drag", "srp", "third_body", "relativity", "ephemeris"},
+                    "a map of forces (gravity, drag, srp, third_body, relativity, ephemeris)");
     }
     read_gravity(entry(m, "gravity"));
     read_drag(entry(m, "drag"));
@@ -730,6 +730,7 @@ class case_reader {
       note_default("forces.third_body", "[]");
     }
     f.relativity = optional_bool(m, "forces", "relativity", defaults.relativity);
+    read_ephemeris(entry(m, "ephemeris"));
   }
 
   void read_gravity(const std::optional<yaml_value>& v) {
@@ -1064,7 +1065,9 @@ class case_reader {
     srp_settings& r = m_out.forces.srp;
     const srp_settings defaults;
     const std::string key = "forces.srp";
-    const std::string expected = "true, false or a map {shadow: none | cylindrical | conical, moon_shadow: true | false}";
+    const std::string expected = "true, false or a map {shadow: none | cylindrical | conical, moon_shadow: true | false, "
+                                 "solar_pressure: 4.56e-6 N/m^2 (or solar_irradiance: 1361 W/m^2), earth_radius: "
+                                 "6378.137 km}";
     if (!v) {
       note_default(key, "false");
       return;
@@ -1075,7 +1078,7 @@ class case_reader {
       if (!r.enabled) return;
     } else {
       r.enabled = true;
-      m = v->as_map({"shadow", "moon_shadow"}, expected);
+      m = v->as_map({"shadow", "moon_shadow", "solar_pressure", "solar_irradiance", "earth_radius"}, expected);
     }
     if (auto shadow = entry(m, "shadow")) {
       r.shadow = read_name(*shadow, to_vector(rules::shadows), "a known shadow model");
@@ -1083,6 +1086,46 @@ class case_reader {
       note_default(key + ".shadow", defaults.shadow);
     }
     r.moon_shadow = optional_bool(m, key, "moon_shadow", defaults.moon_shadow);
+    // The pressure at 1 au, or the irradiance it is (P = S / c): one of the two.
+    const auto pressure = entry(m, "solar_pressure");
+    if (const auto irradiance = entry(m, "solar_irradiance")) {
+      if (pressure) {
+        irradiance->fail("value '" + irradiance->written() + "' is given with solar_pressure (at " + pressure->position() +
+                             ")",
+                         "either solar_pressure [N/m^2] or solar_irradiance [W/m^2] (the pressure is the irradiance / c)");
+      }
+      r.solar_pressure =
+          irradiance->as_quantity(dimension::irradiance, "W/m^2", rules::solar_irradiance) / constants::speed_of_light;
+    } else if (pressure) {
+      r.solar_pressure = pressure->as_quantity(dimension::pressure, "N/m^2", rules::solar_pressure);
+    } else {
+      note_default(key + ".solar_pressure", rules::shown(defaults.solar_pressure, rules::solar_pressure) + " (1361 W/m^2 / c)");
+    }
+    r.earth_radius = optional_quantity(m, key, "earth_radius", dimension::length, length_unit, rules::shadow_earth_radius,
+                                       defaults.earth_radius);
+  }
+
+  /// forces.ephemeris: de421 (default) | analytic | {file: <path>} (relative to the case file).
+  void read_ephemeris(const std::optional<yaml_value>& v) {
+    ephemeris_settings& e = m_out.forces.ephemeris;
+    const std::string expected = "de421 (the shipped DE421 extract, 2000-2050), analytic, or {file: <path>} (a JPL SPK "
+                                 "file in the shipped format, e.g. a DE440 extract)";
+    if (!v) {
+      e.where = input_location{m_out.file, 0, 0, "forces.ephemeris"};  // run-time errors name the case
+      note_default("forces.ephemeris", "de421");
+      return;
+    }
+    e.where = v->location();
+    if (!v->node().IsMap()) {
+      const std::string name = read_name(*v, to_vector(rules::ephemerides), "a known ephemeris");
+      e.source = name == "analytic" ? ephemeris_source::analytic : ephemeris_source::de421;
+      return;
+    }
+    const yaml_map m = v->as_map({"file"}, expected);
+    const yaml_value file = m.require("file", "the path of a JPL SPK file, e.g. {file: de440_2020_2030.bsp}");
+    e.source = ephemeris_source::file;
+    e.file = case_relative(file.as_nonempty_text("the path of a JPL SPK file"));
+    e.where = file.location();
   }
 
   void read_analyses(const yaml_value& v) {
@@ -1544,8 +1587,9 @@ class case_reader {
         s.assumptions.push_back(item.as_nonempty_text("a text"));
       }
     }
+    // Default: the force model's (forces.srp.solar_pressure, itself constants::solar_pressure_1au by default).
     s.solar_pressure = optional_quantity(m, key, "solar_pressure", dimension::pressure, "N/m^2", rules::solar_pressure,
-                                         s.solar_pressure);
+                                         m_out.forces.srp.solar_pressure);
     s.orbits = optional_quantity(m, key, "orbits", dimension::dimensionless, "", rules::orbit_count, s.orbits);
     if (history && s.orbits < 1.0) {
       entry(m, "orbits")->fail("value '" + entry(m, "orbits")->written() + "' is less than one orbit",

@@ -46,6 +46,7 @@ constexpr dimension_info dimensions[] = {
   {dimension::temperature,             {0, 0, 0, 0, 1, 0},  "a temperature",             "293 K",                  "K"},
   {dimension::angular_rate,            {0, 0, -1, 0, 0, 1}, "an angular rate",           "10 deg/s",               "rad/s"},
   {dimension::pressure,                {-1, 1, -2, 0, 0, 0},"a pressure",                "4.56e-6 N/m^2",          "N/m^2"},
+  {dimension::irradiance,              {0, 1, -3, 0, 0, 0}, "an irradiance",             "1361 W/m^2",             "W/m^2"},
 };
 
 struct unit_symbol {

@@ -34,6 +34,7 @@ enum class dimension {
   temperature,              ///< [K]
   angular_rate,             ///< [rad/s]
   pressure,                 ///< [N/m^2]
+  irradiance,               ///< power per area [W/m^2]
 };
 
 /// Name of a dimension with its article, as used in messages: "a length", "an angle", ...

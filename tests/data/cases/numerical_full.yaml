@@ -13,9 +13,10 @@ spacecraft:
 forces:
   gravity: {model: egm96, degree: 8, order: 8}
   drag: true
-  srp: {shadow: cylindrical, moon_shadow: true}
+  srp: {shadow: cylindrical, moon_shadow: true, solar_pressure: 4.56e-6 N/m^2, earth_radius: 6378137 m}
   third_body: [sun, moon]
   relativity: true
+  ephemeris: analytic
 environment:
   atmosphere: simple_exponential
   rho0: 3.614e-13 kg/m^3

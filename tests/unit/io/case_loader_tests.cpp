@@ -355,8 +355,11 @@ TEST_CASE("case loader: a complete numerical case in SI", "[io][case][numerical]
   CHECK(f.srp.enabled);
   CHECK(f.srp.shadow == "cylindrical");
   CHECK(f.srp.moon_shadow);
+  CHECK(f.srp.solar_pressure == 4.56e-6);
+  CHECK(f.srp.earth_radius == 6378137.0);
   CHECK(f.third_bodies == std::vector<std::string>{"sun", "moon"});
   CHECK(f.relativity);
+  CHECK(f.ephemeris.source == ephemeris_source::analytic);
   CHECK(s.defaults_applied.empty());
 }
 
@@ -395,8 +398,11 @@ TEST_CASE("case loader: numerical defaults, drag: true and srp: {shadow: cylindr
                                   "forces.gravity.degree = 2 (default)",
                                   "forces.gravity.order = 0 (default)",
                                   "forces.srp.moon_shadow = false (default)",
+                                  "forces.srp.solar_pressure = 4.53980733564685e-06 N/m^2 (1361 W/m^2 / c) (default)",
+                                  "forces.srp.earth_radius = 6378.1363 km (default)",
                                   "forces.third_body = [] (default)",
                                   "forces.relativity = false (default)",
+                                  "forces.ephemeris = de421 (default)",
                                   "environment.atmosphere = exponential (default)",
                                   "analyses[0].propagate.frames = [gcrf] (default)",
                                   "analyses[0].propagate.geodetic = true (default)",
@@ -455,7 +461,7 @@ TEST_CASE("case loader: kepler and j2_secular cases record no numerical defaults
 TEST_CASE("case loader errors: forces, names with suggestions", "[io][case][numerical][errors]") {
   CHECK(error_of(numerical_case("forces: {gravty: {model: egm96}}\n")) ==
         "x.yaml:6:10: forces.gravty: unknown key 'gravty' (did you mean 'gravity'?): expected one of gravity, drag, "
-        "srp, third_body, relativity");
+        "srp, third_body, relativity, ephemeris");
   CHECK(error_of(numerical_case("forces:\n  gravity: {model: egm69, degree: 8}\n")) ==
         "x.yaml:7:20: forces.gravity.model: value 'egm69' is not a known gravity model (did you mean 'egm96'?): "
         "expected one of point_mass, zonal, egm96, jgm3");

@@ -112,6 +112,9 @@ TEST_CASE("quantity: GM, power, temperature, numbers", "[io][quantity]") {
   check_si("20 W", dimension::power, 20.0);
   check_si("500 mW", dimension::power, 0.5);
   check_si("1.2 kW", dimension::power, 1200.0);
+  check_si("1361 W/m^2", dimension::irradiance, 1361.0);
+  check_si("0.1367 W/cm^2", dimension::irradiance, 1367.0);  // 1 cm^2 = 1e-4 m^2
+  check_si("1.361 kW m^-2", dimension::irradiance, 1361.0);
   check_si("293.15 K", dimension::temperature, 293.15);
   check_si("0.001", dimension::dimensionless, 0.001);
 }
