@@ -39,7 +39,7 @@ event_direction direction_named(const std::string& name) {
 
 /// One event from Python: a name, ("altitude", metres), or {"g": callable, "direction": ...,
 /// "stop": bool, "name": str}.
-orbit_event event_from(const py::handle& item, const eop_table& eop) {
+orbit_event event_from(const py::handle& item, const eop_table& eop, const force_settings& forces) {
   if (py::isinstance<py::str>(item)) {
     const std::string name = item.cast<std::string>();
     if (name == "ascending_node") return node_event(event_direction::increasing);
@@ -48,13 +48,17 @@ orbit_event event_from(const py::handle& item, const eop_table& eop) {
     if (name == "periapsis") return apsis_event(event_direction::increasing);
     if (name == "apoapsis") return apsis_event(event_direction::decreasing);
     if (name == "umbra" || name == "penumbra") {
-      auto env = std::make_shared<environment_provider>(make_environment(eop));
-      return eclipse_event(name == "umbra", [env](const epoch& t) {
-        eval_context c;
-        c.at = t;
-        env->fill(c, needs_sun);
-        return c.sun_gcrf;
-      });
+      // The force model's ephemeris and shadow radius.
+      auto env = std::make_shared<environment_provider>(make_environment(eop, forces.ephemeris));
+      return eclipse_event(
+          name == "umbra",
+          [env](const epoch& t) {
+            eval_context c;
+            c.at = t;
+            env->fill(c, needs_sun);
+            return c.sun_gcrf;
+          },
+          event_direction::both, forces.srp.earth_radius);
     }
     throw invalid_input("event '" + name + "': expected ascending_node, descending_node, node, periapsis, apoapsis, "
                         "umbra, penumbra, ('altitude', metres) or a dict with a 'g' callable");
@@ -92,14 +96,18 @@ void bind_numerical(py::module_& m) {
          const std::vector<std::string>& third_bodies, bool relativity, double mass, double drag_area,
          double drag_coefficient, double srp_area, double reflectivity_coefficient, const std::string& equations,
          double position_tolerance, const std::string& eop_choice, const py::list& events,
-         const std::shared_ptr<space_weather_source>& space_weather) {
+         const std::shared_ptr<space_weather_source>& space_weather, double solar_pressure, double shadow_earth_radius,
+         const std::string& ephemeris) {
         force_settings fs;
         fs.gravity = {gravity, degree, order};
         fs.drag.enabled = drag;
         fs.srp.enabled = srp;
         fs.srp.shadow = shadow;
+        fs.srp.solar_pressure = solar_pressure;
+        fs.srp.earth_radius = shadow_earth_radius;
         fs.third_bodies = third_bodies;
         fs.relativity = relativity;
+        fs.ephemeris = ephemeris_from_text(ephemeris);
         spacecraft_settings sc{mass, drag_area, drag_coefficient, srp_area, reflectivity_coefficient};
         atmosphere_settings air;
         air.model = atmosphere;
@@ -113,11 +121,14 @@ void bind_numerical(py::module_& m) {
         ns.central_gm = model.central_gm;
         const eop_table eop = eop_choice == "none" ? eop_table{}
                               : eop_table::load(eop_choice == "default" ? data_directory() + "/eop/EOP-All.csv" : eop_choice);
-        const environment_provider env = make_environment(eop);
         std::vector<orbit_event> detectors;
-        for (const py::handle& e : events) detectors.push_back(event_from(e, eop));
+        for (const py::handle& e : events) detectors.push_back(event_from(e, eop, fs));
         if (times.ndim() != 1) throw invalid_input("times: expected a 1-D array of seconds since the start");
         const std::vector<double> grid(times.data(), times.data() + times.shape(0));
+        // The ephemeris must cover the run when the force model uses the Sun or the Moon.
+        const environment_provider env =
+            grid.empty() ? make_environment(eop, fs.ephemeris)
+                         : make_environment(eop, fs.ephemeris, model.forces.requirements(), start + grid.front(), start + grid.back());
         const cartesian_state s0 = state_from(state);
         // The propagator and the detectors (which may hold Python callables) live outside the
         // released-GIL block, so they are destroyed with the GIL held.
@@ -168,12 +179,17 @@ void bind_numerical(py::module_& m) {
       py::arg("drag_coefficient") = 2.2, py::arg("srp_area") = 1.0, py::arg("reflectivity_coefficient") = 1.3,
       py::arg("equations") = "equinoctial", py::arg("position_tolerance") = 1e-5, py::arg("eop") = "default",
       py::arg("events") = py::list(), py::arg("space_weather") = nullptr,
+      py::arg("solar_pressure") = constants::solar_pressure_1au, py::arg("shadow_earth_radius") = constants::earth_radius,
+      py::arg("ephemeris") = "de421",
       "Numerical orbit propagation (CVODE Adams) from `start` (Epoch) and a GCRF state (6,) [m, m/s] over\n"
       "`times` (N,) [s since start, increasing]. Forces: gravity 'point_mass' | 'zonal' (degree 2..6) |\n"
       "'egm96' | 'jgm3' to degree/order; drag (atmosphere: one of satforge.atmosphere.model_names, its\n"
       "indices from `space_weather`, a satforge.atmosphere.SpaceWeather, default the shipped file);\n"
       "srp (shadow 'none' |\n"
-      "'cylindrical' | 'conical'); third_bodies ['sun', 'moon'] (JPL DE421); relativity. Events: names\n"
+      "'cylindrical' | 'conical'; solar_pressure at 1 au [N/m^2], default 1361 W/m^2 / c; shadow_earth_radius [m],\n"
+      "default 6378136.3, also that of the umbra/penumbra events); third_bodies ['sun', 'moon']; relativity;\n"
+      "ephemeris of the Sun and Moon (third bodies, SRP, Harris-Priester drag, eclipse events): 'de421' (the\n"
+      "shipped extract, 2000-2050), 'analytic' or the path of a JPL SPK file (e.g. a DE440 extract). Events: names\n"
       "'ascending_node', 'descending_node', 'node', 'periapsis', 'apoapsis', 'umbra', 'penumbra',\n"
       "('altitude', metres), or {'g': g(t_tai_seconds, state) -> float, 'direction': 'increasing' |\n"
       "'decreasing' | 'both', 'stop': bool, 'name': str}. Returns a dict: times, states (N, 6), masses,\n"
