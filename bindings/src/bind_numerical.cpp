@@ -66,8 +66,10 @@ event_settings event_settings_from(const py::handle& item) {
 }
 
 /// The detectors of Python `events` in order: settings through the event factory (checked as a
-/// case file's are, keys "events[i]"), dicts with a 'g' callable as user events.
-std::vector<orbit_event> events_from(const py::list& events, const epoch& start, double duration, const eop_table& eop) {
+/// case file's are, keys "events[i]"; eclipses with the force model's ephemeris and shadow radius),
+/// dicts with a 'g' callable as user events.
+std::vector<orbit_event> events_from(const py::list& events, const epoch& start, double duration, const eop_table& eop,
+                                     const force_settings& forces) {
   std::vector<orbit_event> out;
   for (std::size_t i = 0; i < events.size(); ++i) {
     const py::handle item = events[i];
@@ -79,7 +81,7 @@ std::vector<orbit_event> events_from(const py::list& events, const epoch& start,
       throw invalid_input("event: expected a name, ('altitude', metres), an EventSettings or a dict with a 'g' callable");
     const event_settings s = event_settings_from(item);
     validate_event(s, "events[" + std::to_string(i) + "]", start, duration);
-    for (orbit_event& e : make_orbit_events({s}, start, eop)) out.push_back(std::move(e));
+    for (orbit_event& e : make_orbit_events({s}, start, eop, forces.ephemeris, forces.srp.earth_radius)) out.push_back(std::move(e));
   }
   return out;
 }
@@ -95,7 +97,8 @@ void bind_numerical(py::module_& m) {
          const std::vector<std::string>& third_bodies, bool relativity, double mass, double drag_area,
          double drag_coefficient, double srp_area, double reflectivity_coefficient, const std::string& equations,
          double position_tolerance, const std::string& eop_choice, const py::list& events,
-         const std::shared_ptr<space_weather_source>& space_weather) {
+         const std::shared_ptr<space_weather_source>& space_weather, double solar_pressure, double shadow_earth_radius,
+         const std::string& ephemeris) {
         force_settings fs;
         if (!gravity_file.empty() && gravity != "egm96")
           throw invalid_input("gravity '" + gravity + "' and gravity_file '" + gravity_file +
@@ -105,8 +108,11 @@ void bind_numerical(py::module_& m) {
         fs.drag.enabled = drag;
         fs.srp.enabled = srp;
         fs.srp.shadow = shadow;
+        fs.srp.solar_pressure = solar_pressure;
+        fs.srp.earth_radius = shadow_earth_radius;
         fs.third_bodies = third_bodies;
         fs.relativity = relativity;
+        fs.ephemeris = ephemeris_from_text(ephemeris);
         spacecraft_settings sc{mass, drag_area, drag_coefficient, srp_area, reflectivity_coefficient};
         atmosphere_settings air;
         air.model = atmosphere;
@@ -120,10 +126,13 @@ void bind_numerical(py::module_& m) {
         ns.central_gm = model.central_gm;
         const eop_table eop = eop_choice == "none" ? eop_table{}
                               : eop_table::load(eop_choice == "default" ? data_path("eop/EOP-All.csv") : eop_choice);
-        const environment_provider env = make_environment(eop);
         if (times.ndim() != 1) throw invalid_input("times: expected a 1-D array of seconds since the start");
         const std::vector<double> grid(times.data(), times.data() + times.shape(0));
-        const std::vector<orbit_event> detectors = events_from(events, start, grid.empty() ? 0.0 : grid.back(), eop);
+        const std::vector<orbit_event> detectors = events_from(events, start, grid.empty() ? 0.0 : grid.back(), eop, fs);
+        // The ephemeris must cover the run when the force model uses the Sun or the Moon.
+        const environment_provider env =
+            grid.empty() ? make_environment(eop, fs.ephemeris)
+                         : make_environment(eop, fs.ephemeris, model.forces.requirements(), start + grid.front(), start + grid.back());
         const cartesian_state s0 = state_from(state);
         // The propagator and the detectors (which may hold Python callables) live outside the
         // released-GIL block, so they are destroyed with the GIL held.
@@ -174,12 +183,17 @@ void bind_numerical(py::module_& m) {
       py::arg("drag_coefficient") = 2.2, py::arg("srp_area") = 1.0, py::arg("reflectivity_coefficient") = 1.3,
       py::arg("equations") = "equinoctial", py::arg("position_tolerance") = 1e-5, py::arg("eop") = "default",
       py::arg("events") = py::list(), py::arg("space_weather") = nullptr,
+      py::arg("solar_pressure") = constants::solar_pressure_1au, py::arg("shadow_earth_radius") = constants::earth_radius,
+      py::arg("ephemeris") = "de421",
       "Numerical orbit propagation (CVODE Adams) from `start` (Epoch) and a GCRF state (6,) [m, m/s] over\n"
       "`times` (N,) [s since start, increasing]. Forces: gravity 'point_mass' | 'zonal' (degree 2..6) |\n"
       "'egm96' | 'jgm3' to degree/order, or the ICGEM .gfc file `gravity_file` to degree/order; drag (atmosphere: one of satforge.atmosphere.model_names, its\n"
       "indices from `space_weather`, a satforge.atmosphere.SpaceWeather, default the shipped file);\n"
       "srp (shadow 'none' |\n"
-      "'cylindrical' | 'conical'); third_bodies ['sun', 'moon'] (JPL DE421); relativity. Events: names\n"
+      "'cylindrical' | 'conical'; solar_pressure at 1 au [N/m^2], default 1361 W/m^2 / c; shadow_earth_radius [m],\n"
+      "default 6378136.3, also that of the umbra/penumbra events); third_bodies ['sun', 'moon']; relativity;\n"
+      "ephemeris of the Sun and Moon (third bodies, SRP, Harris-Priester drag, eclipse events): 'de421' (the\n"
+      "shipped extract, 2000-2050), 'analytic' or the path of a JPL SPK file (e.g. a DE440 extract). Events: names\n"
       "'ascending_node', 'descending_node', 'node', 'periapsis', 'apoapsis', 'apsis', 'umbra', 'penumbra',\n"
       "('altitude', metres), EventSettings (heights, dates, manoeuvres, with direction and stop, checked\n"
       "as a case file's), or {'g': g(t_tai_seconds, state) -> float, 'direction': 'increasing' |\n"

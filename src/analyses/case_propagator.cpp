@@ -185,8 +185,10 @@ class numerical_case_propagator final : public case_propagator {
     ns.form = form_of(c.propagation);
     ns.position_tolerance = c.propagation.position_tolerance;
     ns.central_gm = model.central_gm;
-    m_propagator = std::make_unique<numerical_propagator<force_model_set>>(std::move(model.forces), ns, make_environment(eop));
-    m_events = make_orbit_events(c.propagation.events, c.start, eop);
+    environment_provider environment = make_environment(eop, c.forces.ephemeris, model.forces.requirements(), c.start,
+                                                        c.start + c.propagation.duration);
+    m_propagator = std::make_unique<numerical_propagator<force_model_set>>(std::move(model.forces), ns, std::move(environment));
+    m_events = make_orbit_events(c.propagation.events, c.start, eop, c.forces.ephemeris, c.forces.srp.earth_radius);
     const std::string form = ns.form == equations_form::cowell  ? "Cowell"
                              : ns.form == equations_form::encke ? "Encke"
                                                                 : "modified equinoctial elements";

@@ -8,9 +8,9 @@
 namespace satforge {
 namespace {
 
-/// The Earth's Sun in GCRF [m] from the environment the force models use (DE421).
-std::function<vec3(const epoch&)> shipped_sun() {
-  auto env = std::make_shared<environment_provider>(make_environment(eop_table{}));
+/// The Earth's Sun in GCRF [m] from the ephemeris the force models use.
+std::function<vec3(const epoch&)> sun_of(const ephemeris_settings& ephemeris) {
+  auto env = std::make_shared<environment_provider>(make_environment(eop_table{}, ephemeris));
   return [env](const epoch& t) {
     eval_context c;
     c.at = t;
@@ -31,7 +31,8 @@ local_frame local_frame_of(manoeuvre_frame frame) {
 }  // namespace
 
 std::vector<orbit_event> make_orbit_events(const std::vector<event_settings>& events, const epoch& start,
-                                           const eop_table& eop) {
+                                           const eop_table& eop, const ephemeris_settings& ephemeris,
+                                           double shadow_earth_radius) {
   std::vector<orbit_event> out;
   std::function<vec3(const epoch&)> sun;  // built on first use (it loads the ephemeris)
   for (const event_settings& s : events) {
@@ -47,8 +48,8 @@ std::vector<orbit_event> make_orbit_events(const std::vector<event_settings>& ev
       case event_kind::apsis: e = apsis_event(direction); break;
       case event_kind::umbra:
       case event_kind::penumbra:
-        if (!sun) sun = shipped_sun();
-        e = eclipse_event(kind == event_kind::umbra, sun, direction);
+        if (!sun) sun = sun_of(ephemeris);
+        e = eclipse_event(kind == event_kind::umbra, sun, direction, shadow_earth_radius);
         break;
       case event_kind::altitude: {
         const auto* a = std::get_if<altitude_event_settings>(&s.event);
