@@ -112,6 +112,30 @@ TEST_CASE("HAUSAT-1 case: the four torques beside Table IV", "[analyses][torques
   CHECK(number(w, "magnetic torque") == Approx(0.02 * number(w, "geomagnetic field max")).epsilon(1e-12));
 }
 
+TEST_CASE("HAUSAT-1 case: the torques read the case's one trajectory, numerical point mass as Kepler",
+          "[analyses][torques][hausat][trajectory]") {
+  // The same case on a numerical two-body propagation: the torque analysis asks the trajectory
+  // for its 15-orbit, 30 s samples before the one integration, and reads them back. Expected: the
+  // Kepler figures within the integrator's error (position tolerance 1e-5 m: millimetres over
+  // 15 orbits; the field and density change far less than 1e-9 relative over that).
+  const case_settings kepler_case = load_case_file(cases_dir + "hausat1.yaml");
+  case_settings numerical_case = kepler_case;
+  numerical_case.propagation.propagator = "numerical";
+  numerical_case.forces.gravity.model = "point_mass";
+  const report kepler = run_case(kepler_case);
+  const report numerical = run_case(numerical_case);
+  const report_section& k = section(kepler, "Disturbance torques (worst case)");
+  const report_section& n = section(numerical, "Disturbance torques (worst case)");
+  for (const char* name : {"geomagnetic field min", "geomagnetic field max", "lowest orbit radius", "aerodynamic torque",
+                           "magnetic torque", "total worst-case torque"}) {
+    CAPTURE(name);
+    CHECK(number(n, name) == Approx(number(k, name)).epsilon(1e-9));
+  }
+  bool names_trajectory = false;
+  for (const std::string& note : n.notes) names_trajectory = names_trajectory || note.find("numerical (CVODE Adams") != std::string::npos;
+  CHECK(names_trajectory);
+}
+
 TEST_CASE("torque analyses: settings errors name the key", "[analyses][torques]") {
   case_settings c = load_case_file(cases_dir + "microsat-leo-meo.yaml");
   c.spacecraft.mass = 50.0;  // the components sum to 55 kg
