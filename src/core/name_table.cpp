@@ -1,10 +1,10 @@
-/// @file did_you_mean.cpp  Edit distance and "did you mean" suggestions.
-#include "did_you_mean.hpp"
+/// @file name_table.cpp  Edit distance and "did you mean" suggestions (name_table.hpp).
+#include "satforge/core/name_table.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-namespace satforge::io_detail {
+namespace satforge {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
@@ -54,4 +54,4 @@ std::string join_names(const std::vector<std::string_view>& names) {
   return s;
 }
 
-}  // namespace satforge::io_detail
+}  // namespace satforge
