@@ -54,4 +54,10 @@ std::string join_names(const std::vector<std::string_view>& names) {
   return s;
 }
 
+std::string ascii_lower(std::string_view text) {
+  std::string s(text);
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
 }  // namespace satforge

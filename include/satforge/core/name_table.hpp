@@ -29,12 +29,18 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string_vi
 /// "a, b, c" (the candidates joined by ", ").
 std::string join_names(const std::vector<std::string_view>& names);
 
+/// `text` with ASCII letters in lower case (for the parsers that accept any case, e.g. frames).
+std::string ascii_lower(std::string_view text);
+
 /// The names of an enum's values, in the order messages list them. Names are exact
-/// (case-sensitive), as case files write them.
-template <class Enum, std::size_t N>
+/// (case-sensitive), as case files write them. `A` further names (aliases) may be accepted for
+/// a value, e.g. "j2000" for eme2000: find() and parse() accept them, to_string() and names()
+/// give the table's own names, messages show them as "eme2000 (or j2000)".
+template <class Enum, std::size_t N, std::size_t A = 0>
 struct name_table {
   std::array<std::pair<Enum, std::string_view>, N> entries;
   std::string_view what;  ///< what a value is, for messages, e.g. "an event"
+  std::array<std::pair<Enum, std::string_view>, A> aliases{};  ///< further accepted names
 
   /// The name of `value` ("?" for a value not in the table).
   constexpr std::string_view to_string(Enum value) const {
@@ -42,20 +48,34 @@ struct name_table {
       if (e.first == value) return e.second;
     return "?";
   }
-  /// The value named `name`, or nullopt.
+  /// The value named `name` (a name or an alias), or nullopt.
   constexpr std::optional<Enum> find(std::string_view name) const {
     for (const auto& e : entries)
       if (e.second == name) return e.first;
+    for (const auto& e : aliases)
+      if (e.second == name) return e.first;
     return std::nullopt;
   }
-  /// Every name, in table order.
+  /// Every name, in table order (without the aliases).
   std::vector<std::string_view> names() const {
     std::vector<std::string_view> out;
     for (const auto& e : entries) out.push_back(e.second);
     return out;
   }
-  /// "one of a, b, c".
-  std::string one_of() const { return "one of " + join_names(names()); }
+  /// "one of a, b, c", aliases after their name: "one of gcrf, eme2000 (or j2000), ...",
+  /// "rsw (or qsw, ric)".
+  std::string one_of() const {
+    std::string s = "one of ";
+    for (std::size_t i = 0; i < N; ++i) {
+      if (i > 0) s += ", ";
+      s += entries[i].second;
+      std::string others;
+      for (const auto& a : aliases)
+        if (a.first == entries[i].first) others += (others.empty() ? "" : ", ") + std::string(a.second);
+      if (!others.empty()) s += " (or " + others + ")";
+    }
+    return s;
+  }
   /// "value 'x' is not <what> (did you mean 'y'?)": the problem part of a message.
   std::string unknown(std::string_view name) const {
     return "value '" + std::string(name) + "' is not " + std::string(what) + did_you_mean(name, names());
