@@ -7,9 +7,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <unistd.h>
+#include <vector>
 
 #include "design_command.hpp"
 #include "satforge/analyses/run_case.hpp"
@@ -26,19 +29,30 @@ constexpr int exit_ok = 0;
 constexpr int exit_run_failure = 1;
 constexpr int exit_invalid = 2;
 
-/// The report formats a `--format` value stands for.
-std::vector<std::string> expand_formats(const std::vector<std::string>& requested) {
-  std::vector<std::string> out;
-  for (const std::string& f : requested) {
-    if (f == "all") return {"text", "markdown", "json", "csv"};
-    if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+/// The `--format` values: the report formats' names and "all".
+std::vector<std::string> format_choices() {
+  std::vector<std::string> names;
+  for (std::string_view name : satforge::report_format_names.names()) names.emplace_back(name);
+  names.emplace_back("all");
+  return names;
+}
+
+/// The report formats `--format` values stand for (checked against format_choices(): a value
+/// that is no format's name is "all").
+std::vector<satforge::report_format> parse_formats(const std::vector<std::string>& requested) {
+  std::vector<satforge::report_format> out;
+  for (const std::string& name : requested) {
+    const std::optional<satforge::report_format> f = satforge::report_format_names.find(name);
+    if (!f) return {satforge::report_format::text, satforge::report_format::markdown, satforge::report_format::json,
+                    satforge::report_format::csv};
+    if (std::find(out.begin(), out.end(), *f) == out.end()) out.push_back(*f);
   }
   return out;
 }
 
 /// Writes the report into `directory` atomically: a temporary sibling folder is filled, then
 /// renamed into place (replacing an existing folder only when `force`).
-void write_output_folder(const satforge::report& rep, const std::vector<std::string>& formats,
+void write_output_folder(const satforge::report& rep, const std::vector<satforge::report_format>& formats,
                          const fs::path& directory, bool force) {
   const fs::path target = fs::absolute(directory);
   const fs::path parent = target.parent_path();
@@ -89,7 +103,7 @@ int main(int argc, char** argv) {
                   "Report formats written to --out: text, markdown, json, csv or all (repeatable; "
                   "default: the case's output.formats). Without --out, 'json' prints summary.json "
                   "instead of the text report")
-      ->check(CLI::IsMember({"text", "markdown", "json", "csv", "all"}));
+      ->check(CLI::IsMember(format_choices()));
   run->add_flag("--force", force, "Replace the --out folder if it exists");
   run->add_flag("--quiet,-q", quiet, "Do not print the report on the terminal");
 
@@ -120,10 +134,11 @@ int main(int argc, char** argv) {
       return exit_invalid;
     }
     const satforge::report rep = satforge::run_case(settings);
-    const std::vector<std::string> chosen = expand_formats(formats.empty() ? settings.output.formats : formats);
-    if (!out_dir.empty()) write_output_folder(rep, chosen, out_dir, force);
+    const std::vector<satforge::report_format> requested = parse_formats(formats);
+    if (!out_dir.empty()) write_output_folder(rep, formats.empty() ? settings.output.formats : requested, out_dir, force);
     if (!quiet) {
-      const bool json_only = out_dir.empty() && formats.size() == 1 && formats.front() == "json";
+      const bool json_only =
+          out_dir.empty() && formats.size() == 1 && requested == std::vector{satforge::report_format::json};
       std::cout << (json_only ? satforge::render_json(rep) : satforge::render_text(rep));
       if (!out_dir.empty()) std::cout << "\nReport files written to " << out_dir << "\n";
     }

@@ -129,15 +129,17 @@ void bind_cases(py::module_& m) {
   m.def(
       "render_case_report",
       [](const std::string& path, const std::string& format) {
+        const report_format f = report_format_names.parse(format, "render_case_report: format");
+        if (f == report_format::csv) {
+          throw invalid_input("render_case_report: format: value 'csv' is one file per table: expected text, markdown "
+                              "or json");
+        }
         report rep;
         {
           py::gil_scoped_release release;
           rep = run_case(load_case_file(path));
         }
-        if (format == "text") return render_text(rep);
-        if (format == "markdown") return render_markdown(rep);
-        if (format == "json") return render_json(rep);
-        throw invalid_input("render_case_report: format '" + format + "': expected text, markdown or json");
+        return f == report_format::text ? render_text(rep) : f == report_format::markdown ? render_markdown(rep) : render_json(rep);
       },
       py::arg("path"), py::arg("format") = "text",
       "Runs a case file and returns its report rendered as text, markdown or json.");

@@ -210,12 +210,11 @@ void bind_environment(py::module_& m) {
         settings.duration = duration;
         settings.step = step;
         settings.thermal = thermal;
-        if (surface == "ram") {
-          settings.surface = surface_orientation::ram_facing();
-        } else {
-          const vec3 n = normal.is_none() ? vec3(0, 1, 0) : vec3_of(normal.cast<input_array>(), "normal");
-          settings.surface = surface_orientation::fixed_in(parse_local_frame(surface), n);
-        }
+        // Any case, as parse_local_frame accepts the frames.
+        const surface_facing facing = surface_facing_names.parse(ascii_lower(surface), "surface");
+        const vec3 n = facing == surface_facing::ram || normal.is_none() ? vec3(0, 1, 0)
+                                                                         : vec3_of(normal.cast<input_array>(), "normal");
+        settings.surface = surface_orientation_of(facing, n);
         const double offset = start - state_epoch;
         atomic_oxygen_exposure e;
         {

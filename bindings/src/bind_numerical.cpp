@@ -106,13 +106,10 @@ void bind_numerical(py::module_& m) {
         const built_force_model model =
             make_force_model(fs, sc, air, space_weather ? space_weather->settings : space_weather_settings{});
         numerical_propagator_settings ns;
-        if (equations == "cowell") ns.form = equations_form::cowell;
-        else if (equations == "encke") ns.form = equations_form::encke;
-        else if (equations != "equinoctial") throw invalid_input("equations '" + equations + "': expected equinoctial, cowell or encke");
+        ns.form = equations_form_names.parse(equations, "equations");
         ns.position_tolerance = position_tolerance;
         ns.central_gm = model.central_gm;
-        const eop_table eop = eop_choice == "none" ? eop_table{}
-                              : eop_table::load(eop_choice == "default" ? data_directory() + "/eop/EOP-All.csv" : eop_choice);
+        const eop_table eop = eop_settings::parse(eop_choice).load();
         const environment_provider env = make_environment(eop);
         std::vector<orbit_event> detectors;
         for (const py::handle& e : events) detectors.push_back(event_from(e, eop));

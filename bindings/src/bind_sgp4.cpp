@@ -25,11 +25,8 @@ namespace {
 using input_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using gravity_arg = enum_arg<sgp4_gravity_model, &parse_sgp4_gravity_model>;
 
-sgp4_opsmode parse_opsmode(std::string_view s) {
-  if (s == "i" || s == "improved") return sgp4_opsmode::improved;
-  if (s == "a" || s == "afspc") return sgp4_opsmode::afspc;
-  throw invalid_input("SGP4 operation mode '" + std::string(s) + "': expected 'i' (improved) or 'a' (afspc)");
-}
+/// "improved" or "afspc" (or the reference code's 'i', 'a').
+sgp4_opsmode parse_opsmode(std::string_view s) { return sgp4_opsmode_names.parse(s, "opsmode"); }
 
 std::vector<double> as_vector(const input_array& a, const char* what) {
   if (a.ndim() > 1) throw invalid_input(std::string(what) + ": expected a scalar or a 1-D array");

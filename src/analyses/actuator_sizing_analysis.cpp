@@ -19,17 +19,9 @@ namespace {
 
 const auto g4 = text_detail::significant_digits<4>;
 
-/// The budget line of a torque name (rules::torque_names).
-const worst_case_torque& line(const worst_case_budget& b, const std::string& name) {
-  if (name == "aerodynamic") return b.aerodynamic;
-  if (name == "solar_radiation") return b.solar_radiation;
-  if (name == "gravity_gradient") return b.gravity_gradient;
-  return b.magnetic;
-}
-
-std::string joined(const std::vector<std::string>& names) {
+std::string joined(const std::vector<disturbance_torque>& torques) {
   std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "" : " + ") + n;
+  for (const disturbance_torque t : torques) s += (s.empty() ? "" : " + ") + std::string(to_string(t));
   return s.empty() ? "none" : s;
 }
 
@@ -50,8 +42,8 @@ report_section analysis_entry<actuator_sizing_settings>::run(const actuator_sizi
 
   double wheel_torque = 0.0, secular = 0.0, cyclic = 0.0, torquer_torque = 0.0;
   if (t.worst_case) {
-    for (const std::string& n : analysis.wheel_torques) wheel_torque += line(*t.worst_case, n).torque;
-    for (const std::string& n : analysis.magnetorquer_torques) torquer_torque += line(*t.worst_case, n).torque;
+    for (const disturbance_torque n : analysis.wheel_torques) wheel_torque += t.worst_case->line(n).torque;
+    for (const disturbance_torque n : analysis.magnetorquer_torques) torquer_torque += t.worst_case->line(n).torque;
     secular = wheel_torque;
     section.notes.push_back("From the worst-case budget: the wheel counters " + joined(analysis.wheel_torques) +
                             " as a constant (secular) torque, as the IAC 2004 paper's eq. 15 does; the magnetorquers of "
@@ -188,10 +180,14 @@ void analysis_entry<actuator_sizing_settings>::validate(const actuator_sizing_se
     fail(at, "analyses[" + std::to_string(c.index) + "]", "'actuator_sizing'",
          "has no earlier disturbance_torques analysis to size from", "a disturbance_torques analysis earlier in analyses:");
   }
-  for (const auto* list : {&s.wheel_torques, &s.magnetorquer_torques}) {
-    for (const std::string& name : *list) {
-      if (!rules::is_one_of(name, rules::torque_names)) {
-        fail(at, key, quoted(name), "is not a disturbance torque", rules::one_of(rules::torque_names));
+  for (const auto& [name, list] : {std::pair{"wheel_torques", &s.wheel_torques},
+                                   std::pair{"magnetorquer_torques", &s.magnetorquer_torques}}) {
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        if ((*list)[j] == (*list)[i]) {
+          fail(at, key + "." + name + "[" + std::to_string(i) + "]", quoted(to_string((*list)[i])),
+               "repeats " + std::string(name) + "[" + std::to_string(j) + "]", "each torque at most once");
+        }
       }
     }
   }

@@ -4,7 +4,6 @@
 
 #include "satforge/analyses/initial_state.hpp"
 #include "satforge/atmosphere/atmosphere_factory.hpp"
-#include "satforge/core/data_directory.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
 #include "satforge/elements/keplerian.hpp"
@@ -80,20 +79,15 @@ class j2_secular_case_propagator final : public case_propagator {
   j2_secular_propagator m_j2;
 };
 
-sgp4_opsmode opsmode_of(const propagation_settings& p) {
-  return p.sgp4_opsmode == "afspc" ? sgp4_opsmode::afspc : sgp4_opsmode::improved;
-}
-
 class sgp4_case_propagator final : public case_propagator {
  public:
   sgp4_case_propagator(const case_settings& c, const eop_table& eop)
       : m_start(c.start),
         m_eop(eop),
-        m_sgp4(to_sgp4_elements(c.orbit.tle_set), parse_sgp4_gravity_model(c.propagation.sgp4_constants),
-               opsmode_of(c.propagation)) {
+        m_sgp4(to_sgp4_elements(c.orbit.tle_set), c.propagation.sgp4_constants, c.propagation.sgp4_opsmode) {
     const tle& set = c.orbit.tle_set;
     const propagation_settings& prop = c.propagation;
-    const sgp4_gravity_model gravity = parse_sgp4_gravity_model(prop.sgp4_constants);
+    const sgp4_gravity_model gravity = prop.sgp4_constants;
     std::string why;
     const std::optional<cartesian_state> first = state_at(0.0, &why);
     if (!first) {
@@ -106,7 +100,9 @@ class sgp4_case_propagator final : public case_propagator {
     d.title = "sgp4, TLE mean elements";
     const std::string model = m_sgp4.model().deep_space ? "SDP4 (deep space)" : "SGP4 (near Earth)";
     d.summary = "sgp4 (" + model + ", TLE " + std::to_string(set.catalog_number) + ")";
-    d.scalars.push_back({"propagator", model + ", constants " + prop.sgp4_constants + ", opsmode " + prop.sgp4_opsmode, "",
+    d.scalars.push_back({"propagator", model + ", constants " + std::string(to_string(gravity)) + ", opsmode " +
+                             std::string(to_string(prop.sgp4_opsmode)),
+                         "",
                          "Hoots & Roehrich, Spacetrack Report #3; Vallado et al., AIAA 2006-6753"});
     d.scalars.push_back({"TLE", c.orbit.tle_source, "", ""});
     d.scalars.push_back({"catalogue number", static_cast<double>(set.catalog_number), "", ""});
@@ -138,12 +134,6 @@ class sgp4_case_propagator final : public case_propagator {
   const eop_table& m_eop;
   sgp4_propagator m_sgp4;
 };
-
-equations_form form_of(const propagation_settings& p) {
-  return p.equations == "cowell"  ? equations_form::cowell
-         : p.equations == "encke" ? equations_form::encke
-                                  : equations_form::modified_equinoctial;
-}
 
 /// Reports a space weather (CSSI or JB2008) that does not cover the propagation before integrating.
 void check_space_weather_coverage(const case_settings& c) {
@@ -181,7 +171,7 @@ class numerical_case_propagator final : public case_propagator {
     m_initial = initial_state_gcrf(c.orbit, c.start);
     built_force_model model = make_force_model(c.forces, c.spacecraft, c.environment.atmosphere, c.environment.space_weather);
     numerical_propagator_settings ns;
-    ns.form = form_of(c.propagation);
+    ns.form = c.propagation.equations;
     ns.position_tolerance = c.propagation.position_tolerance;
     ns.central_gm = model.central_gm;
     m_propagator = std::make_unique<numerical_propagator<force_model_set>>(std::move(model.forces), ns, make_environment(eop));
@@ -226,23 +216,23 @@ class numerical_case_propagator final : public case_propagator {
 }  // namespace
 
 eop_table case_eop(const propagation_settings& p) {
-  if (p.eop == "none") return {};
-  const std::string path = p.eop == "default" ? data_directory() + "/eop/EOP-All.csv" : p.eop;
   try {
-    return eop_table::load(path);
+    return p.eop.load();
   } catch (const invalid_input& e) {
-    throw invalid_input(p.where.describe() + ": propagation.eop: value '" + p.eop + "': " + e.what());
+    throw invalid_input(p.where.describe() + ": propagation.eop: value '" + p.eop.text() + "': " + e.what());
   }
 }
 
 std::unique_ptr<case_propagator> make_case_propagator(const case_settings& settings, const eop_table& eop) {
-  const std::string& name = settings.propagation.propagator;
-  if (name == "kepler") return std::make_unique<kepler_case_propagator>(settings);
-  if (name == "j2_secular") return std::make_unique<j2_secular_case_propagator>(settings);
-  if (name == "sgp4") return std::make_unique<sgp4_case_propagator>(settings, eop);
-  if (name == "numerical") return std::make_unique<numerical_case_propagator>(settings, eop);
-  throw invalid_input(settings.propagation.where.describe() + ": propagation.propagator: value '" + name +
-                      "' is not available: expected kepler, numerical, j2_secular or sgp4");
+  switch (settings.propagation.propagator) {
+    case propagator_kind::kepler: return std::make_unique<kepler_case_propagator>(settings);
+    case propagator_kind::j2_secular: return std::make_unique<j2_secular_case_propagator>(settings);
+    case propagator_kind::sgp4: return std::make_unique<sgp4_case_propagator>(settings, eop);
+    case propagator_kind::numerical: return std::make_unique<numerical_case_propagator>(settings, eop);
+  }
+  throw invalid_input(settings.propagation.where.describe() + ": propagation.propagator: value " +
+                      std::to_string(static_cast<int>(settings.propagation.propagator)) + " is not a propagator: expected " +
+                      propagator_kind_names.one_of());
 }
 
 }  // namespace satforge

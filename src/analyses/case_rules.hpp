@@ -131,34 +131,6 @@ inline constexpr value_range optional_dipole{0.0, false, infinity, false, 1.0, "
 inline constexpr value_range rate{0.0, false, infinity, false, deg, "deg/s", "an angular rate >= 0, e.g. 10 deg/s"};
 inline constexpr value_range torquer_count{0.0, false, 100.0, false, 1.0, "", "an integer in [0, 100], e.g. 3"};
 
-/// Modes of the disturbance_torques analysis.
-inline constexpr std::array<std::string_view, 2> torque_modes{"worst_case", "time_history"};
-/// Arm conventions of the worst-case drag and SRP torques.
-inline constexpr std::array<std::string_view, 2> torque_arms{"distance", "normal"};
-/// Attitude profiles of the disturbance_torques analysis.
-inline constexpr std::array<std::string_view, 3> attitude_profiles{"nadir", "inertial", "sun_pointing"};
-/// Disturbance torques by name (worst-case lines, actuator_sizing.wheel_torques, compare).
-inline constexpr std::array<std::string_view, 4> torque_names{"aerodynamic", "solar_radiation", "gravity_gradient",
-                                                              "magnetic"};
-/// Mass component kinds (spacecraft.components[i].kind).
-inline constexpr std::array<std::string_view, 4> component_kinds{"solid_box", "box_shell", "point_mass", "cylinder_shell"};
-/// Body axes by name (actuator_sizing.wheel_axis).
-inline constexpr std::array<std::string_view, 3> body_axes{"x", "y", "z"};
-
-/// Propagators a case may name.
-inline constexpr std::array<std::string_view, 4> propagators{"kepler", "numerical", "j2_secular", "sgp4"};
-/// The propagator that needs a TLE orbit and uses propagation.sgp4_constants, sgp4_opsmode.
-inline constexpr std::string_view sgp4_propagator = "sgp4";
-/// SGP4 constant sets (propagation.sgp4_constants) and operation modes (sgp4_opsmode).
-inline constexpr std::array<std::string_view, 3> sgp4_constant_sets{"wgs72", "wgs84", "wgs72old"};
-inline constexpr std::array<std::string_view, 2> sgp4_opsmodes{"improved", "afspc"};
-/// The propagator that uses propagation.equations, position_tolerance, forces and spacecraft.
-inline constexpr std::string_view numerical_propagator = "numerical";
-/// Equations of motion of the numerical propagator.
-inline constexpr std::array<std::string_view, 3> equations{"equinoctial", "cowell", "encke"};
-/// propagation.eop words (anything else is a file path).
-inline constexpr std::array<std::string_view, 2> eop_words{"default", "none"};
-
 /// A gravity model and the degrees it offers.
 struct gravity_model_rule {
   std::string_view name;
@@ -214,10 +186,6 @@ inline constexpr value_range impact_speed{0.0, true, infinity, false, 1e3, "km/s
 inline constexpr value_range impact_strength{0.0, true, infinity, false, 1.0, "J", "an energy > 0, e.g. 0.78 J"};
 inline constexpr value_range exposed_area{0.0, true, infinity, false, 1.0, "m^2", "an area > 0, e.g. 1 m^2"};
 inline constexpr value_range wall_thickness{0.0, false, infinity, false, 1e-3, "mm", "a thickness >= 0, e.g. 2 mm (0: none)"};
-/// Local orbital frames an atomic_oxygen surface normal may be given in (frames/local_orbital.hpp).
-inline constexpr std::array<std::string_view, 4> local_frames{"rsw", "lvlh", "lvlh_ccsds", "vnc"};
-/// Report formats a case may ask for.
-inline constexpr std::array<std::string_view, 4> output_formats{"text", "markdown", "json", "csv"};
 /// Frames a Cartesian initial state may be given in (the others need Earth orientation at the
 /// epoch, not wired into the initial state yet).
 inline constexpr std::array<frame_id, 2> initial_state_frames{frame_id::gcrf, frame_id::eme2000};

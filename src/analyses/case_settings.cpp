@@ -108,23 +108,19 @@ void validate_orbit(const orbit_settings& o) {
 
 void validate_propagation(const propagation_settings& p) {
   const input_location& at = p.where;
-  if (!rules::is_one_of(p.propagator, rules::propagators)) {
-    fail(at, "propagation.propagator", "'" + p.propagator + "'", "is not a known propagator",
-         rules::one_of(rules::propagators));
-  }
-  if (!rules::is_one_of(p.equations, rules::equations)) {
-    fail(at, "propagation.equations", quoted(p.equations), "is not a known form of the equations of motion",
-         rules::one_of(rules::equations));
-  }
   check(at, "propagation.position_tolerance", p.position_tolerance, rules::position_tolerance);
-  if (p.eop.empty()) fail(at, "propagation.eop", "''", "is empty", "default, none or the path of an EOP file");
-  if (p.propagator != rules::numerical_propagator) {
+  if (p.eop.source == eop_source::file && p.eop.file.empty()) {
+    fail(at, "propagation.eop", "''", "is empty", "default, none or the path of an EOP file");
+  }
+  if (p.propagator != propagator_kind::numerical) {
     // The numerical propagator's options: only their defaults go with another propagator.
     const propagation_settings defaults;
-    const std::string but = "is used only by propagator: numerical, but propagation.propagator is " + p.propagator;
+    const std::string but =
+        "is used only by propagator: numerical, but propagation.propagator is " + std::string(to_string(p.propagator));
     const std::string expected = "propagation.propagator: numerical (or the default ";
     if (p.equations != defaults.equations) {
-      fail(at, "propagation.equations", quoted(p.equations), but, expected + defaults.equations + ")");
+      fail(at, "propagation.equations", quoted(to_string(p.equations)), but,
+           expected + std::string(to_string(defaults.equations)) + ")");
     }
     if (p.position_tolerance != defaults.position_tolerance) {
       fail(at, "propagation.position_tolerance", rules::shown(p.position_tolerance, rules::position_tolerance), but,
@@ -212,10 +208,11 @@ bool is_default(const spacecraft_settings& sc) {
 /// Rules between the propagator and the rest of the case.
 void validate_propagator_fit(const case_settings& c) {
   const propagation_settings& p = c.propagation;
-  if (p.propagator != rules::numerical_propagator) {
+  if (p.propagator != propagator_kind::numerical) {
     // Settings built in code cannot say whether a section was given: anything but the defaults
     // counts as given (the case loader checks the sections themselves, at their position).
-    const std::string but = " used only by propagator: numerical, but propagation.propagator is " + p.propagator;
+    const std::string but =
+        " used only by propagator: numerical, but propagation.propagator is " + std::string(to_string(p.propagator));
     if (!is_default(c.forces)) {
       throw invalid_input(p.where.describe() + ": forces: forces are" + but +
                           ": expected propagation.propagator: numerical (or the default forces)");
@@ -233,20 +230,12 @@ void validate_propagator_fit(const case_settings& c) {
                           (torques ? " cannonball properties drag_area, srp_area, reflectivity_coefficient)" : ")"));
     }
   }
-  if (p.propagator == rules::sgp4_propagator && c.orbit.kind != orbit_settings::form::tle) {
+  if (p.propagator == propagator_kind::sgp4 && c.orbit.kind != orbit_settings::form::tle) {
     fail(p.where, "propagation.propagator", "'sgp4'",
          "needs mean elements, but the orbit is given as orbit." + std::string(form_name(c.orbit.kind)),
          "orbit.tle (two lines, or file and catalog_number) for propagator: sgp4");
   }
-  if (!rules::is_one_of(p.sgp4_constants, rules::sgp4_constant_sets)) {
-    fail(p.where, "propagation.sgp4_constants", quoted(p.sgp4_constants), "is not an SGP4 constant set",
-         rules::one_of(rules::sgp4_constant_sets));
-  }
-  if (!rules::is_one_of(p.sgp4_opsmode, rules::sgp4_opsmodes)) {
-    fail(p.where, "propagation.sgp4_opsmode", quoted(p.sgp4_opsmode), "is not an SGP4 operation mode",
-         rules::one_of(rules::sgp4_opsmodes));
-  }
-  if (p.propagator == "j2_secular") {
+  if (p.propagator == propagator_kind::j2_secular) {
     // The secular J2 drift is that of the mean elements of an ellipse: e < 1.
     const orbit_settings& o = c.orbit;
     const std::string key = std::string("orbit.") + form_name(o.kind);
@@ -298,14 +287,11 @@ void validate_spacecraft_model(const case_settings& c) {
 }
 
 void validate_output(const output_settings& out, const input_location& at) {
-  if (out.formats.empty()) fail(at, "output.formats", "[]", "is empty", "at least one of " + rules::one_of(rules::output_formats));
+  if (out.formats.empty()) fail(at, "output.formats", "[]", "is empty", "at least " + report_format_names.one_of());
   for (std::size_t i = 0; i < out.formats.size(); ++i) {
     const std::string key = "output.formats[" + std::to_string(i) + "]";
-    if (!rules::is_one_of(out.formats[i], rules::output_formats)) {
-      fail(at, key, "'" + out.formats[i] + "'", "is not a report format", rules::one_of(rules::output_formats));
-    }
     for (std::size_t j = 0; j < i; ++j) {
-      if (out.formats[i] == out.formats[j]) fail(at, key, "'" + out.formats[i] + "'", "is listed twice", "each format at most once");
+      if (out.formats[i] == out.formats[j]) fail(at, key, quoted(to_string(out.formats[i])), "is listed twice", "each format at most once");
     }
   }
 }

@@ -229,7 +229,7 @@ report_section run_design_walker(const design_walker_settings& s) {
   w.raan0 = s.raan0;
   const std::vector<walker_satellite> sats = walker_constellation(w);
   report_section out;
-  out.title = std::string("Walker ") + (s.star ? "star" : "delta") + " constellation";
+  out.title = "Walker " + std::string(walker_type_names.to_string(s.star)) + " constellation";
   out.scalars.push_back({"pattern", s.pattern, "", "i:t/p/f (Walker 1984)"});
   out.scalars.push_back({"satellites", static_cast<double>(w.total), "", ""});
   out.scalars.push_back({"planes", static_cast<double>(w.planes), "", ""});

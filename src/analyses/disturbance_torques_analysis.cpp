@@ -37,13 +37,6 @@ std::string year_text(double year) {
 
 std::string cm_text(const vec3& v) { return "(" + g4(v.x() / cm) + ", " + g4(v.y() / cm) + ", " + g4(v.z() / cm) + ") cm"; }
 
-/// "torque name" as the case writes it (compare keys) for a budget line.
-std::string case_name(const std::string& line_name) {
-  std::string s = line_name;
-  std::replace(s.begin(), s.end(), ' ', '_');
-  return s;
-}
-
 /// GCRF -> ITRF at each sample with the case's EOP (interpolated: frames/earth_orientation_cache.hpp).
 std::vector<mat3> earth_rotations(const trajectory& orbit, const eop_table& eop) {
   earth_orientation_cache earth(eop);
@@ -139,7 +132,7 @@ void analysis_entry<disturbance_torques_settings>::request(const disturbance_tor
 report_section analysis_entry<disturbance_torques_settings>::run(const disturbance_torques_settings& analysis,
                                                                  analysis_context& context) {
   const case_settings& settings = context.settings();
-  const bool history = analysis.mode == "time_history";
+  const bool history = analysis.mode == torque_analysis_mode::time_history;
   report_section section;
   section.title = history ? "Disturbance torques (time history)" : "Disturbance torques (worst case)";
   const case_torque_spacecraft sc = torque_spacecraft_of(settings);
@@ -174,7 +167,7 @@ report_section analysis_entry<disturbance_torques_settings>::run(const disturban
   result.field_max = *std::max_element(b.begin(), b.end());
   result.mass = sc.model.mass;
 
-  section.scalars.push_back({"mode", analysis.mode, "", ""});
+  section.scalars.push_back({"mode", std::string(to_string(analysis.mode)), "", ""});
   section.scalars.push_back({"mass", sc.model.mass.mass, "kg", ""});
   for (int i = 0; i < 3; ++i) {
     section.scalars.push_back({std::string("centre of mass ") + "xyz"[i], sc.model.mass.centre_of_mass(i) / cm, "cm", "body axes"});
@@ -211,7 +204,7 @@ report_section analysis_entry<disturbance_torques_settings>::run(const disturban
     in.srp_area = analysis.srp_area;
     in.gravity_gradient_angle = analysis.gravity_gradient_angle;
     in.field_max = result.field_max;
-    in.normal_arm = analysis.torque_arm == "normal";
+    in.normal_arm = analysis.torque_arm == torque_arm_convention::normal;
     const worst_case_budget budget = compute_worst_case_torques(in);
     result.worst_case = budget;
 
@@ -228,15 +221,16 @@ report_section analysis_entry<disturbance_torques_settings>::run(const disturban
     table.columns = {{"torque", ""},         {"force", "N"},       {"area", "m^2"},
                      {"arm", "cm"},          {"torque", "N m"},    {"panel model |arm x F|", "N m"},
                      {"published", "N m"},   {"computed / published", ""}};
-    for (const worst_case_torque* w : {&budget.aerodynamic, &budget.solar_radiation, &budget.gravity_gradient, &budget.magnetic}) {
+    for (const disturbance_torque kind : disturbance_torques) {
+      const worst_case_torque* w = &budget.line(kind);
       report_value published = std::string("-"), ratio = std::string("-");
-      for (const auto& [name, value] : analysis.compare) {
-        if (name == case_name(w->name)) {
+      for (const auto& [compared, value] : analysis.compare) {
+        if (compared == kind) {
           published = value;
           if (value > 0.0) ratio = w->torque / value;
         }
       }
-      const bool panel_line = w == &budget.aerodynamic || w == &budget.solar_radiation;
+      const bool panel_line = kind == disturbance_torque::aerodynamic || kind == disturbance_torque::solar_radiation;
       table.rows.push_back({w->name, panel_line ? report_value(w->force) : report_value(std::string("-")),
                             panel_line ? report_value(w->area) : report_value(std::string("-")),
                             panel_line ? report_value(w->arm.norm() / cm) : report_value(std::string("-")), w->torque,
@@ -323,9 +317,6 @@ namespace rules = case_rules;
 void analysis_entry<disturbance_torques_settings>::validate(const disturbance_torques_settings& t, const analysis_check& c) {
   const input_location& at = c.where;
   const std::string& key = c.key;
-  if (!rules::is_one_of(t.mode, rules::torque_modes)) {
-    fail(at, key + ".mode", quoted(t.mode), "is not a torque analysis mode", rules::one_of(rules::torque_modes));
-  }
   check(at, key + ".density", t.density, rules::worst_density);
   check(at, key + ".solar_pressure", t.solar_pressure, rules::solar_pressure);
   check(at, key + ".velocity_direction", t.velocity_direction, rules::direction_component);
@@ -334,19 +325,19 @@ void analysis_entry<disturbance_torques_settings>::validate(const disturbance_to
   check(at, key + ".srp_area", t.srp_area, rules::reference_area);
   check(at, key + ".gravity_gradient_angle", t.gravity_gradient_angle, rules::tilt_angle);
   check(at, key + ".orbits", t.orbits, rules::orbit_count);
-  if (t.mode == "time_history" && t.orbits < 1.0) {
+  if (t.mode == torque_analysis_mode::time_history && t.orbits < 1.0) {
     fail(at, key + ".orbits", rules::number_text(t.orbits), "is less than one orbit",
          "at least 1 orbit for mode time_history (the statistics are over whole orbits)");
   }
-  if (!rules::is_one_of(t.torque_arm, rules::torque_arms)) {
-    fail(at, key + ".torque_arm", quoted(t.torque_arm), "is not an arm convention", rules::one_of(rules::torque_arms));
-  }
   check(at, key + ".step", t.step, rules::history_step);
-  for (const auto& [name, value] : t.compare) {
-    if (!rules::is_one_of(name, rules::torque_names)) {
-      fail(at, key + ".compare", quoted(name), "is not a disturbance torque", rules::one_of(rules::torque_names));
+  for (std::size_t i = 0; i < t.compare.size(); ++i) {
+    const std::string name(to_string(t.compare[i].first));
+    for (std::size_t j = 0; j < i; ++j) {
+      if (t.compare[j].first == t.compare[i].first) {
+        fail(at, key + ".compare." + name, quoted(name), "is compared twice", "each torque at most once");
+      }
     }
-    check(at, key + ".compare." + name, value, rules::compared_torque);
+    check(at, key + ".compare." + name, t.compare[i].second, rules::compared_torque);
   }
 }
 

@@ -98,8 +98,7 @@ report_section analysis_entry<atomic_oxygen_analysis_settings>::run(const atomic
   }
   const erosion_material& material = materials.find(p.material);
   atomic_oxygen_exposure_settings s = exposure_settings(p, settings);
-  s.surface = p.surface == "ram" ? surface_orientation::ram_facing()
-                                 : surface_orientation::fixed_in(parse_local_frame(p.surface), p.normal);
+  s.surface = surface_orientation_of(p.surface, p.normal);
   const double offset = s.start - settings.start;
   if (offset < 0.0) {
     throw invalid_input(key + ".years: the exposure starts " + s.start.to_iso8601(time_scale::utc, 0) +
@@ -366,10 +365,6 @@ void analysis_entry<atomic_oxygen_analysis_settings>::validate(const atomic_oxyg
   if ((ao.first_year == 0) != (ao.last_year == 0) || ao.last_year < ao.first_year) {
     fail(c.where, c.key + ".years", std::to_string(ao.first_year) + "-" + std::to_string(ao.last_year),
          "is not a range of years", "first-last with first <= last, e.g. 2005-2009");
-  }
-  if (ao.surface != "ram" && !rules::is_one_of(ao.surface, rules::local_frames)) {
-    fail(c.where, c.key + ".surface", "'" + ao.surface + "'", "is not a surface orientation",
-         "ram or a local frame (" + rules::one_of(rules::local_frames) + ")");
   }
   if (!(ao.normal.norm() > 0.0 && ao.normal.allFinite())) {
     fail(c.where, c.key + ".normal", "[0, 0, 0]", "is not a direction", "a non-zero vector");

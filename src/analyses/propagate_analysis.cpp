@@ -116,7 +116,7 @@ report_section analysis_entry<propagate_analysis_settings>::run(const propagate_
     section.scalars.push_back({"orbital period", orbital_period(el, gm) / 60.0, "min", ""});
   }
   section.scalars.push_back({"specific orbital energy", energy0 / 1e6, "km^2/s^2", ""});
-  if (prop.propagator == "kepler") {  // two-body invariants: constant to round-off
+  if (prop.propagator == propagator_kind::kepler) {  // two-body invariants: constant to round-off
     section.scalars.push_back({"max relative energy drift", energy_drift, "", "over the output grid"});
     section.scalars.push_back({"max relative angular momentum drift", momentum_drift, "", "over the output grid"});
   }

@@ -30,7 +30,7 @@ inline void check(const input_location& where, const std::string& key, const vec
 }
 
 /// 'name' (a name in a message).
-inline std::string quoted(const std::string& name) { return "'" + name + "'"; }
+inline std::string quoted(std::string_view name) { return "'" + std::string(name) + "'"; }
 
 /// Throws unless x is finite and > 0.
 inline void require_positive(const input_location& at, const std::string& key, double x, std::string_view expected) {

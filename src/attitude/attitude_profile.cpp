@@ -9,23 +9,6 @@
 
 namespace satforge {
 
-std::string_view to_string(attitude_profile profile) {
-  switch (profile) {
-    case attitude_profile::nadir: return "nadir";
-    case attitude_profile::inertial: return "inertial";
-    case attitude_profile::sun_pointing: return "sun_pointing";
-  }
-  return "?";
-}
-
-attitude_profile parse_attitude_profile(std::string_view name) {
-  if (name == "nadir" || name == "lvlh") return attitude_profile::nadir;
-  if (name == "inertial") return attitude_profile::inertial;
-  if (name == "sun_pointing") return attitude_profile::sun_pointing;
-  throw invalid_input("attitude profile: value '" + std::string(name) +
-                      "' is not known: expected nadir (or lvlh), inertial or sun_pointing");
-}
-
 mat3 triad_rotation(const vec3& body_primary, const vec3& body_secondary, const vec3& reference_primary,
                     const vec3& reference_secondary) {
   // Orthonormal triads t1 = v1^, t2 = (v1 x v2)^, t3 = t1 x t2 in each frame; R = T_ref T_body^T.

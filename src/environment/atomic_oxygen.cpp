@@ -75,6 +75,18 @@ surface_orientation surface_orientation::fixed_in(local_frame frame, const vec3&
   return s;
 }
 
+surface_orientation surface_orientation_of(surface_facing facing, const vec3& normal) {
+  switch (facing) {
+    case surface_facing::ram: return surface_orientation::ram_facing();
+    case surface_facing::rsw: return surface_orientation::fixed_in(local_frame::rsw, normal);
+    case surface_facing::lvlh: return surface_orientation::fixed_in(local_frame::lvlh, normal);
+    case surface_facing::lvlh_ccsds: return surface_orientation::fixed_in(local_frame::lvlh_ccsds, normal);
+    case surface_facing::vnc: return surface_orientation::fixed_in(local_frame::vnc, normal);
+  }
+  throw invalid_input("surface orientation: value " + std::to_string(static_cast<int>(facing)) +
+                      " is not a surface orientation: expected " + surface_facing_names.one_of());
+}
+
 surface_orientation surface_orientation::custom_normal(std::function<vec3(const epoch&, const cartesian_state&)> f) {
   if (!f) throw invalid_input("surface orientation: the custom normal function is empty: expected a callable");
   surface_orientation s;

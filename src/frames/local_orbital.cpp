@@ -1,32 +1,16 @@
 /// @file local_orbital.cpp  Local orbital frames (local_orbital.hpp).
 #include "satforge/frames/local_orbital.hpp"
 
-#include <cctype>
 #include <string>
 
 #include "satforge/core/errors.hpp"
 
 namespace satforge {
 
-std::string_view to_string(local_frame frame) {
-  switch (frame) {
-    case local_frame::rsw: return "rsw";
-    case local_frame::lvlh: return "lvlh";
-    case local_frame::lvlh_ccsds: return "lvlh_ccsds";
-    case local_frame::vnc: return "vnc";
-  }
-  return "?";
-}
-
 local_frame parse_local_frame(std::string_view name) {
-  std::string lower;
-  for (char c : name) lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  for (local_frame f : {local_frame::rsw, local_frame::lvlh, local_frame::lvlh_ccsds, local_frame::vnc}) {
-    if (lower == to_string(f)) return f;
-  }
-  if (lower == "qsw" || lower == "ric") return local_frame::rsw;
-  throw invalid_input("unknown local orbital frame '" + std::string(name) +
-                      "', expected one of rsw (or qsw, ric), lvlh, lvlh_ccsds, vnc");
+  if (const auto frame = local_frame_names.find(ascii_lower(name))) return *frame;
+  throw invalid_input("unknown local orbital frame '" + std::string(name) + "'" +
+                      did_you_mean(name, local_frame_names.names()) + ", expected " + local_frame_names.one_of());
 }
 
 namespace {

@@ -1,6 +1,7 @@
 /// @file case_loader.cpp  Case file (YAML) -> case_settings; the schema is cases/README.md.
 #include "satforge/io/case_loader.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cerrno>
@@ -52,6 +53,14 @@ std::string list_text(const std::vector<std::string>& items) {
   return s + "]";
 }
 
+/// "[a, b]": the names of enum values (their to_string).
+template <class Enum>
+std::string list_text(const std::vector<Enum>& values) {
+  std::vector<std::string> names;
+  for (const Enum v : values) names.emplace_back(to_string(v));
+  return list_text(names);
+}
+
 /// Reads the case file's values, recording every default it applies.
 class case_reader {
  public:
@@ -77,7 +86,7 @@ class case_reader {
     read_propagation(top.find("propagation"));
     // The spacecraft and the forces matter only to the numerical propagator: with any other they
     // are an error, and their defaults are recorded only for it.
-    const bool numerical = m_out.propagation.propagator == rules::numerical_propagator;
+    const bool numerical = m_out.propagation.propagator == propagator_kind::numerical;
     // The torque analyses use the spacecraft too: with them, spacecraft: goes with any
     // propagator (its cannonball keys still only with numerical; read_spacecraft checks them).
     m_torques = lists_analysis_where(top.find("analyses"), &analysis_info::uses_spacecraft_model);
@@ -112,13 +121,13 @@ class case_reader {
 
   /// "propagation.propagator is kepler (at x.yaml:8:15)" or "... is kepler (the default)".
   std::string propagator_text() const {
-    return "propagation.propagator is " + m_out.propagation.propagator +
+    return "propagation.propagator is " + std::string(to_string(m_out.propagation.propagator)) +
            (m_propagator_at.empty() ? " (the default)" : " (at " + m_propagator_at + ")");
   }
 
   /// Throws unless `v` is absent or the propagator is numerical (`v` is an option of it only).
   void require_numerical(const std::optional<yaml_value>& v) const {
-    if (!v || m_out.propagation.propagator == rules::numerical_propagator) return;
+    if (!v || m_out.propagation.propagator == propagator_kind::numerical) return;
     const std::string name = v->key().substr(v->key().rfind('.') + 1);
     v->fail("value '" + v->written() + "' is used only by propagator: numerical, but " + propagator_text(),
             "propagation.propagator: numerical (or no " + name + ")");
@@ -285,7 +294,8 @@ class case_reader {
     if (auto f = m.find("frame")) {
       const auto supported = rules::frame_names(rules::initial_state_frames);
       o.frame = read_frame(*f, to_vector(supported));
-      if (!rules::is_one_of(to_string(o.frame), supported)) {
+      const auto& frames = rules::initial_state_frames;
+      if (std::find(frames.begin(), frames.end(), o.frame) == frames.end()) {
         f->fail("value '" + f->written() + "' is not supported for an initial state yet", rules::one_of(supported));
       }
     } else {
@@ -389,6 +399,14 @@ class case_reader {
     }
   }
 
+  /// A name of `table` (with a "did you mean" for anything else).
+  template <class Enum, std::size_t N, std::size_t A>
+  static Enum read_choice(const yaml_value& v, const name_table<Enum, N, A>& table) {
+    const std::string text = v.as_text(table.one_of());
+    if (const auto value = table.find(text)) return *value;
+    v.fail(table.unknown(text), table.one_of());
+  }
+
   /// A name from `names` (with a "did you mean" for anything else).
   std::string read_name(const yaml_value& v, const std::vector<std::string_view>& names, std::string_view what) {
     const std::string expected = "one of " + io_detail::join_names(names);
@@ -411,14 +429,14 @@ class case_reader {
                     "for sgp4: sgp4_constants, sgp4_opsmode; eop)");
     }
     if (auto name = entry(m, "propagator")) {
-      p.propagator = read_name(*name, to_vector(rules::propagators), "a known propagator");
+      p.propagator = read_choice(*name, propagator_kind_names);
       m_propagator_at = name->position();
-      if (p.propagator == rules::sgp4_propagator && m_out.orbit.kind != orbit_settings::form::tle) {
+      if (p.propagator == propagator_kind::sgp4 && m_out.orbit.kind != orbit_settings::form::tle) {
         name->fail("value 'sgp4' needs mean elements, but the orbit is given as " + m_out.orbit.where.key,
                    "orbit.tle (two lines, or file and catalog_number) for propagator: sgp4");
       }
     } else {
-      note_default("propagation.propagator", defaults.propagator);
+      note_default("propagation.propagator", std::string(to_string(defaults.propagator)));
     }
     p.duration = optional_quantity(m, "propagation", "duration", dimension::time, time_unit, rules::duration,
                                    defaults.duration);
@@ -429,18 +447,18 @@ class case_reader {
     const auto tolerance = entry(m, "position_tolerance");
     require_numerical(equations);
     require_numerical(tolerance);
-    m_notes = p.propagator == rules::numerical_propagator;
+    m_notes = p.propagator == propagator_kind::numerical;
     if (equations) {
-      p.equations = read_name(*equations, to_vector(rules::equations), "a known form of the equations of motion");
+      p.equations = read_choice(*equations, equations_form_names);
     } else {
-      note_default("propagation.equations", defaults.equations);
+      note_default("propagation.equations", std::string(to_string(defaults.equations)));
     }
     p.position_tolerance = optional_quantity(m, "propagation", "position_tolerance", dimension::length, tolerance_unit,
                                              rules::position_tolerance, defaults.position_tolerance);
     m_notes = true;
 
     // Options of the sgp4 propagator: an error with any other, defaults recorded only for it.
-    const bool sgp4 = p.propagator == rules::sgp4_propagator;
+    const bool sgp4 = p.propagator == propagator_kind::sgp4;
     for (std::string_view option : {"sgp4_constants", "sgp4_opsmode"}) {
       if (auto x = entry(m, option); x && !sgp4) {
         x->fail("value '" + x->written() + "' is used only by propagator: sgp4, but " + propagator_text(),
@@ -448,22 +466,23 @@ class case_reader {
       }
     }
     if (auto x = entry(m, "sgp4_constants")) {
-      p.sgp4_constants = read_name(*x, to_vector(rules::sgp4_constant_sets), "an SGP4 constant set");
+      p.sgp4_constants = read_choice(*x, sgp4_gravity_model_names);
     } else if (sgp4) {
-      note_default("propagation.sgp4_constants", defaults.sgp4_constants);
+      note_default("propagation.sgp4_constants", std::string(to_string(defaults.sgp4_constants)));
     }
     if (auto x = entry(m, "sgp4_opsmode")) {
-      p.sgp4_opsmode = read_name(*x, to_vector(rules::sgp4_opsmodes), "an SGP4 operation mode");
+      p.sgp4_opsmode = read_choice(*x, sgp4_opsmode_names);
     } else if (sgp4) {
-      note_default("propagation.sgp4_opsmode", defaults.sgp4_opsmode);
+      note_default("propagation.sgp4_opsmode", std::string(to_string(defaults.sgp4_opsmode)));
     }
 
     if (auto eop = entry(m, "eop")) {
-      p.eop = eop->as_nonempty_text("default, none or the path of an EOP file (CelesTrak CSV or IERS finals2000A)");
+      p.eop = eop_settings::parse(
+          eop->as_nonempty_text("default, none or the path of an EOP file (CelesTrak CSV or IERS finals2000A)"));
       // A relative path is relative to the case file's folder.
-      if (!rules::is_one_of(p.eop, rules::eop_words)) p.eop = case_relative(p.eop);
+      if (p.eop.source == eop_source::file) p.eop.file = case_relative(p.eop.file);
     } else {
-      note_default("propagation.eop", defaults.eop);
+      note_default("propagation.eop", defaults.eop.text());
     }
   }
 
@@ -476,7 +495,7 @@ class case_reader {
                      "panels", "components", "components_inside_body", "residual_dipole"},
                     "a map of spacecraft properties (mass, drag_area, drag_coefficient, srp_area, "
                     "reflectivity_coefficient; body, surface, panels, components, residual_dipole)");
-      if (m_out.propagation.propagator != rules::numerical_propagator) {
+      if (m_out.propagation.propagator != propagator_kind::numerical) {
         for (std::string_view name : {"drag_area", "srp_area", "reflectivity_coefficient"}) {
           if (auto given = m->find(name)) {
             given->fail("value '" + given->written() + "' is a cannonball property used only by propagator: numerical, but " +
@@ -492,12 +511,12 @@ class case_reader {
     if (!m_out.spacecraft_model.components.empty()) check_component_mass(m, sc);
     // The cannonball properties are the numerical propagator's only: their defaults are noted for it.
     const bool notes = m_notes;
-    m_notes = notes && m_out.propagation.propagator == rules::numerical_propagator;
+    m_notes = notes && m_out.propagation.propagator == propagator_kind::numerical;
     sc.drag_area = optional_quantity(m, key, "drag_area", dimension::area, area_unit, rules::area, defaults.drag_area);
     m_notes = notes;
     sc.drag_coefficient = optional_quantity(m, key, "drag_coefficient", dimension::dimensionless, "",
                                             rules::drag_coefficient, defaults.drag_coefficient);
-    m_notes = notes && m_out.propagation.propagator == rules::numerical_propagator;
+    m_notes = notes && m_out.propagation.propagator == propagator_kind::numerical;
     sc.srp_area = optional_quantity(m, key, "srp_area", dimension::area, area_unit, rules::area, defaults.srp_area);
     sc.reflectivity_coefficient = optional_quantity(m, key, "reflectivity_coefficient", dimension::dimensionless, "",
                                                     rules::reflectivity_coefficient, defaults.reflectivity_coefficient);
@@ -659,8 +678,8 @@ class case_reader {
                                  "and box + centre (or corner), or radius + length + axis + centre}";
     const yaml_map c = item.as_map({"name", "kind", "mass", "box", "centre", "corner", "radius", "length", "axis"}, expected);
     const std::string name = c.require("name", "a component name, e.g. reaction wheel").as_nonempty_text("a component name");
-    const std::string kind = read_name(c.require("kind", "one of " + rules::one_of(rules::component_kinds)),
-                                       to_vector(rules::component_kinds), "a component kind");
+    const component_shape shape = read_choice(c.require("kind", component_shape_names.one_of()), component_shape_names);
+    const std::string kind(to_string(shape));
     const double mass = c.require("mass", "a mass >= 0, e.g. 5.9 kg").as_quantity(dimension::mass, mass_unit, rules::component_mass);
     const auto centre = c.find("centre");
     const auto corner = c.find("corner");
@@ -683,11 +702,11 @@ class case_reader {
       }
     };
     const std::string_view position_key = corner ? "corner" : "centre";
-    if (kind == "point_mass") {
+    if (shape == component_shape::point_mass) {
       allow_only({"name", "kind", "mass", "centre"});
       return point_mass(name, mass, c.require("centre", "a position [x, y, z]").as_vec3(dimension::length, "m", rules::body_position));
     }
-    if (kind == "cylinder_shell") {
+    if (shape == component_shape::cylinder_shell) {
       allow_only({"name", "kind", "mass", "radius", "length", "axis", "centre"});
       const double radius = c.require("radius", "a length >= 0, e.g. 5 cm").as_quantity(dimension::length, "m", rules::component_size);
       const double length = c.require("length", "a length >= 0, e.g. 20 cm").as_quantity(dimension::length, "m", rules::component_size);
@@ -703,7 +722,8 @@ class case_reader {
     const vec3 where = c.require(position_key, "a position [x, y, z] (centre, or corner: the minimum corner)")
                            .as_vec3(dimension::length, "m", rules::body_position);
     const vec3 box_centre = corner ? vec3(where + 0.5 * size) : where;
-    return kind == "solid_box" ? solid_box(name, mass, size, box_centre) : box_shell(name, mass, size, box_centre);
+    return shape == component_shape::solid_box ? solid_box(name, mass, size, box_centre)
+                                               : box_shell(name, mass, size, box_centre);
   }
 
   void read_forces(const std::optional<yaml_value>& v) {
@@ -1198,19 +1218,18 @@ class case_reader {
       note_default(key + ".years", "the case epoch and propagation duration");
     }
     s.step = optional_quantity(m, key, "step", dimension::time, time_unit, rules::step, s.step);
-    const std::vector<std::string_view> surfaces{"ram", "rsw", "lvlh", "lvlh_ccsds", "vnc"};
     if (auto surface = entry(m, "surface")) {
-      s.surface = read_name(*surface, surfaces, "a surface orientation (ram or a local orbital frame)");
+      s.surface = read_choice(*surface, surface_facing_names);
     } else {
-      note_default(key + ".surface", s.surface);
+      note_default(key + ".surface", std::string(to_string(s.surface)));
     }
     if (auto normal = entry(m, "normal")) {
-      if (s.surface == "ram") {
+      if (s.surface == surface_facing::ram) {
         normal->fail("value '" + normal->written() + "' is given for surface ram", "normal only with surface: rsw, lvlh, lvlh_ccsds or vnc");
       }
       s.normal = normal->as_vec3(dimension::dimensionless, "", rules::direction_component);
       if (!(s.normal.norm() > 0.0)) normal->fail("value '" + normal->written() + "' is a zero vector", "a non-zero direction, e.g. [0, 1, 0]");
-    } else if (s.surface != "ram") {
+    } else if (s.surface != surface_facing::ram) {
       note_default(key + ".normal", "[0, 1, 0]");
     }
     s.thermal = optional_bool(m, key, "thermal", s.thermal);
@@ -1464,7 +1483,7 @@ class case_reader {
     if (auto i = m.find("inclination")) s.inclination = i->as_quantity(dimension::angle, angle_unit, rules::inclination);
     s.altitude = required_quantity(m, "altitude", dimension::length, length_unit, rules::altitude);
     if (auto t = m.find("type")) {
-      s.star = read_name(*t, {"delta", "star"}, "a Walker pattern type") == "star";
+      s.star = read_choice(*t, walker_type_names);
     } else {
       note_default(key + ".type", "delta");
     }
@@ -1501,11 +1520,11 @@ class case_reader {
                     "a map of parameters (mode, attitude, atmosphere, ...; cases/README.md) or nothing");
     }
     if (auto mode = entry(m, "mode")) {
-      s.mode = read_name(*mode, to_vector(rules::torque_modes), "a torque analysis mode");
+      s.mode = read_choice(*mode, torque_analysis_mode_names);
     } else {
-      note_default(key + ".mode", s.mode);
+      note_default(key + ".mode", std::string(to_string(s.mode)));
     }
-    const bool history = s.mode == "time_history";
+    const bool history = s.mode == torque_analysis_mode::time_history;
     // Each mode's own parameters, and only those.
     for (std::string_view name : {"density", "velocity_direction", "sun_direction", "drag_area", "srp_area",
                                   "gravity_gradient_angle", "torque_arm", "compare", "compare_source"}) {
@@ -1522,7 +1541,7 @@ class case_reader {
     }
     if (history) {
       if (auto a = entry(m, "attitude")) {
-        s.attitude.profile = parse_attitude_profile(read_name(*a, to_vector(rules::attitude_profiles), "an attitude profile"));
+        s.attitude.profile = read_choice(*a, attitude_profile_names);
       } else {
         note_default(key + ".attitude", "nadir");
       }
@@ -1566,16 +1585,17 @@ class case_reader {
     s.gravity_gradient_angle = optional_quantity(m, key, "gravity_gradient_angle", dimension::angle, angle_unit,
                                                  rules::tilt_angle, s.gravity_gradient_angle);
     if (auto arm = entry(m, "torque_arm")) {
-      s.torque_arm = read_name(*arm, to_vector(rules::torque_arms), "a torque arm convention");
+      s.torque_arm = read_choice(*arm, torque_arm_convention_names);
     } else {
-      note_default(key + ".torque_arm", s.torque_arm);
+      note_default(key + ".torque_arm", std::string(to_string(s.torque_arm)));
     }
     if (auto c = entry(m, "compare")) {
-      const yaml_map cm = c->as_map(to_vector(rules::torque_names),
+      const yaml_map cm = c->as_map(disturbance_torque_names.names(),
                                     "a map of published torques by name (aerodynamic, solar_radiation, gravity_gradient, "
                                     "magnetic), e.g. {aerodynamic: 1.378e-5 N m}");
       for (std::size_t i = 0; i < cm.entries().size(); ++i) {
-        s.compare.emplace_back(cm.name(i), cm.entries()[i].as_quantity(dimension::torque, "N m", rules::compared_torque));
+        s.compare.emplace_back(disturbance_torque_names.parse(cm.name(i)),
+                               cm.entries()[i].as_quantity(dimension::torque, "N m", rules::compared_torque));
       }
     }
     if (auto c = entry(m, "compare_source")) s.compare_source = c->as_nonempty_text("a text naming the published source");
@@ -1598,9 +1618,13 @@ class case_reader {
         target->clear();
         const std::vector<yaml_value> items = list->as_list("a list of torque names, e.g. [aerodynamic]");
         for (std::size_t i = 0; i < items.size(); ++i) {
-          const std::string n = read_name(items[i], to_vector(rules::torque_names), "a disturbance torque");
+          const disturbance_torque n = read_choice(items[i], disturbance_torque_names);
           for (std::size_t j = 0; j < target->size(); ++j) {
-            if ((*target)[j] == n) items[i].fail("value '" + n + "' repeats " + std::string(name) + "[" + std::to_string(j) + "]", "each torque at most once");
+            if ((*target)[j] == n) {
+              items[i].fail("value '" + std::string(to_string(n)) + "' repeats " + std::string(name) + "[" +
+                                std::to_string(j) + "]",
+                            "each torque at most once");
+            }
           }
           target->push_back(n);
         }
@@ -1609,8 +1633,7 @@ class case_reader {
       }
     }
     if (auto axis = entry(m, "wheel_axis")) {
-      const std::string a = read_name(*axis, to_vector(rules::body_axes), "a body axis");
-      s.wheel_axis = a == "x" ? 0 : a == "y" ? 1 : 2;
+      s.wheel_axis = read_choice(*axis, body_axis_names);
     } else {
       note_default(key + ".wheel_axis", "y");
     }
@@ -1658,9 +1681,8 @@ class case_reader {
     if (v && !v->is_null()) m = v->as_map({"formats"}, "a map with formats, e.g. {formats: [text, json, csv]}");
     if (auto formats = entry(m, "formats")) {
       out.formats.clear();
-      const std::vector<std::string_view> names = to_vector(rules::output_formats);
       for (const yaml_value& f : formats->as_list("a list of report formats, e.g. [text, json, csv]")) {
-        out.formats.push_back(read_name(f, names, "a report format"));
+        out.formats.push_back(read_choice(f, report_format_names));
       }
     } else {
       note_default("output.formats", list_text(out.formats));

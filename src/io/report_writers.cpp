@@ -13,7 +13,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../analyses/case_rules.hpp"
 #include "satforge/core/errors.hpp"
 
 namespace satforge {
@@ -303,23 +302,14 @@ std::string render_csv(const report_table& table) {
   return out;
 }
 
-void write_report_files(const report& r, const std::vector<std::string>& formats, const std::string& directory) {
+void write_report_files(const report& r, const std::vector<report_format>& formats, const std::string& directory) {
   namespace fs = std::filesystem;
   // Every check first, so that nothing is written for a bad request.
   std::error_code ec;
   if (!fs::is_directory(directory, ec)) {
     throw invalid_input("report output folder '" + directory + "' does not exist: expected an existing folder");
   }
-  bool text = false, markdown = false, json = false, csv = false;
-  for (const std::string& f : formats) {
-    if (!case_rules::is_one_of(f, case_rules::output_formats)) {
-      throw invalid_input("report format '" + f + "' is unknown: expected " + case_rules::one_of(case_rules::output_formats));
-    }
-    text = text || f == "text";
-    markdown = markdown || f == "markdown";
-    json = json || f == "json";
-    csv = csv || f == "csv";
-  }
+  const auto chosen = [&](report_format f) { return std::find(formats.begin(), formats.end(), f) != formats.end(); };
   std::vector<const report_table*> tables;
   for (const auto& s : r.sections) {
     for (const auto& t : s.tables) {
@@ -334,10 +324,10 @@ void write_report_files(const report& r, const std::vector<std::string>& formats
     }
   }
   const fs::path dir(directory);
-  if (text) write_file(dir / "report.txt", render_text(r));
-  if (markdown) write_file(dir / "report.md", render_markdown(r));
-  if (json) write_file(dir / "summary.json", render_json(r));
-  if (csv) {
+  if (chosen(report_format::text)) write_file(dir / "report.txt", render_text(r));
+  if (chosen(report_format::markdown)) write_file(dir / "report.md", render_markdown(r));
+  if (chosen(report_format::json)) write_file(dir / "summary.json", render_json(r));
+  if (chosen(report_format::csv)) {
     for (const auto* t : tables) write_file(dir / (t->name + ".csv"), render_csv(*t));
   }
 }

@@ -22,17 +22,6 @@ constexpr double twopi = 2.0 * pi;
 constexpr double x2o3 = 2.0 / 3.0;
 constexpr double deg2rad = pi / 180.0;
 
-bool iequals(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
-  return true;
-}
-
 /// Greenwich mean sidereal angle [rad] of IAU 1982 at a UT1 Julian date (Vallado 4th ed.
 /// eq. 3-45; AIAA 2006-6753 gstime), as the improved operation mode uses it for gsto.
 double gmst_1982(double jdut1) {
@@ -504,20 +493,8 @@ sgp4_result failed(sgp4_status s) {
 }  // namespace
 
 sgp4_gravity_model parse_sgp4_gravity_model(std::string_view name) {
-  if (iequals(name, "wgs72old")) return sgp4_gravity_model::wgs72_old;
-  if (iequals(name, "wgs72")) return sgp4_gravity_model::wgs72;
-  if (iequals(name, "wgs84")) return sgp4_gravity_model::wgs84;
-  throw invalid_input("SGP4 gravity model '" + std::string(name) +
-                      "': expected one of wgs72old, wgs72, wgs84");
-}
-
-std::string_view to_string(sgp4_gravity_model model) {
-  switch (model) {
-    case sgp4_gravity_model::wgs72_old: return "wgs72old";
-    case sgp4_gravity_model::wgs72: return "wgs72";
-    case sgp4_gravity_model::wgs84: return "wgs84";
-  }
-  return "?";
+  if (const auto model = sgp4_gravity_model_names.find(ascii_lower(name))) return *model;
+  return sgp4_gravity_model_names.parse(name, "SGP4 gravity model");  // throws, naming the value as written
 }
 
 sgp4_constants sgp4_gravity_constants(sgp4_gravity_model model) {

@@ -204,6 +204,23 @@ eop_table eop_table::load(const std::string& path) {
 
 eop_table eop_table::load_default() { return load(data_directory() + "/eop/EOP-All.csv"); }
 
+eop_settings eop_settings::parse(std::string_view text) {
+  if (text.empty()) throw invalid_input("EOP: value '' is empty: expected default, none or the path of an EOP file");
+  if (const auto source = eop_source_names.find(text)) return {*source, {}};
+  return {eop_source::file, std::string(text)};
+}
+
+std::string eop_settings::text() const { return source == eop_source::file ? file : std::string(eop_source_names.to_string(source)); }
+
+eop_table eop_settings::load() const {
+  switch (source) {
+    case eop_source::none: return {};
+    case eop_source::shipped: return eop_table::load_default();
+    case eop_source::file: break;
+  }
+  return eop_table::load(file);
+}
+
 double eop_table::first_mjd() const {
   if (m_rows.empty()) throw invalid_input("EOP table is empty: it has no first MJD");
   return m_rows.front().mjd_utc;

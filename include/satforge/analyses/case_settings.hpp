@@ -10,18 +10,26 @@
 #include <vector>
 
 #include "satforge/analyses/design_settings.hpp"
+#include "satforge/analyses/disturbance_torques_choices.hpp"
+#include "satforge/analyses/report.hpp"
 #include "satforge/atmosphere/atmosphere_settings.hpp"
 #include "satforge/attitude/attitude_profile.hpp"
+#include "satforge/attitude/disturbance_torque.hpp"
 #include "satforge/core/constants.hpp"
 #include "satforge/core/input_location.hpp"
 #include "satforge/core/math.hpp"
 #include "satforge/core/types.hpp"
+#include "satforge/environment/surface_facing.hpp"
 #include "satforge/forces/force_settings.hpp"
 #include "satforge/frames/frame_id.hpp"
 #include "satforge/meanelements/tle.hpp"
+#include "satforge/propagation/equations_form.hpp"
+#include "satforge/propagation/propagator_kind.hpp"
+#include "satforge/propagation/sgp4.hpp"
 #include "satforge/spacecraft/mass_component.hpp"
 #include "satforge/spacecraft/panel.hpp"
 #include "satforge/spacecraft/surface_properties.hpp"
+#include "satforge/time/eop.hpp"
 #include "satforge/time/epoch.hpp"
 
 namespace satforge {
@@ -59,23 +67,23 @@ struct orbit_settings {
 
 /// How the orbit is propagated and on which output grid.
 struct propagation_settings {
-  /// "kepler": universal-variable two-body (analytic); "numerical": CVODE with the case's
-  /// forces; "j2_secular": analytic secular J2 drift of the mean elements; "sgp4": SGP4/SDP4
-  /// of the orbit's TLE (orbit.tle only).
-  std::string propagator = "kepler";
+  /// kepler: universal-variable two-body (analytic); numerical: CVODE with the case's forces;
+  /// j2_secular: analytic secular J2 drift of the mean elements; sgp4: SGP4/SDP4 of the
+  /// orbit's TLE (orbit.tle only).
+  propagator_kind propagator = propagator_kind::kepler;
   double duration = 86400.0;          ///< [s], > 0
   double step = 600.0;                ///< output step [s], > 0 and <= duration
-  /// numerical: "equinoctial" (modified equinoctial elements, default) or "cowell".
-  std::string equations = "equinoctial";
+  /// numerical: modified equinoctial elements (the default), Cowell or Encke.
+  equations_form equations = equations_form::modified_equinoctial;
   double position_tolerance = 1e-5;   ///< numerical: [m], > 0
   /// Earth orientation parameters: "default" (the shipped data/eop/EOP-All.csv), "none" (zero
-  /// EOP: UT1 = UTC, no polar motion) or a file path (CelesTrak CSV or IERS finals2000A).
-  std::string eop = "default";
-  /// sgp4: the constant set, "wgs72" (default, the set TLEs are fitted with), "wgs84" or
-  /// "wgs72old" (AIAA 2006-6753 table 1).
-  std::string sgp4_constants = "wgs72";
-  /// sgp4: the operation mode, "improved" (default) or "afspc" (AIAA 2006-6753).
-  std::string sgp4_opsmode = "improved";
+  /// EOP: UT1 = UTC, no polar motion) or a file (CelesTrak CSV or IERS finals2000A).
+  eop_settings eop;
+  /// sgp4: the constant set, wgs72 (default, the set TLEs are fitted with), wgs84 or wgs72old
+  /// (AIAA 2006-6753 table 1).
+  sgp4_gravity_model sgp4_constants = sgp4_gravity_model::wgs72;
+  /// sgp4: the operation mode, improved (default) or afspc (AIAA 2006-6753).
+  satforge::sgp4_opsmode sgp4_opsmode = satforge::sgp4_opsmode::improved;
   input_location where;
 };
 
@@ -109,9 +117,9 @@ struct atomic_oxygen_analysis_settings {
   int first_year = 0;
   int last_year = 0;
   double step = 60.0;                 ///< sampling step [s], > 0
-  /// "ram" (facing the flow) or a local orbital frame name (rsw, lvlh, lvlh_ccsds, vnc) with
-  /// `normal` the surface normal in it.
-  std::string surface = "ram";
+  /// ram (facing the flow) or a local orbital frame (rsw, lvlh, lvlh_ccsds, vnc) with `normal`
+  /// the surface normal in it.
+  surface_facing surface = surface_facing::ram;
   vec3 normal = vec3(0.0, 1.0, 0.0);  ///< [-], used with a local-frame surface
   bool thermal = false;               ///< the thermal-speed correction
   /// Published depths to compare with, per year from first_year [m] (empty: no comparison).
@@ -161,7 +169,7 @@ struct impacts_analysis_settings {
 /// worst-case hand budget or as a time history along the propagated orbit. The density is the
 /// case's environment's (case_settings::environment: atmosphere model and space weather).
 struct disturbance_torques_settings {
-  std::string mode = "worst_case";        ///< "worst_case" or "time_history"
+  torque_analysis_mode mode = torque_analysis_mode::worst_case;
   attitude_profile_settings attitude;     ///< the pointing profile (time_history; nadir by default)
   double density = 0.0;        ///< worst_case: > 0 replaces the environment's highest density [kg/m^3]
   double solar_pressure = constants::solar_pressure_1au;  ///< at 1 au [N/m^2]
@@ -171,30 +179,32 @@ struct disturbance_torques_settings {
   double drag_area = 0.0;             ///< worst_case: > 0 replaces the projected area [m^2]
   double srp_area = 0.0;              ///< worst_case: > 0 replaces the projected area [m^2]
   double gravity_gradient_angle = pi / 4.0;  ///< worst_case: [rad]
-  /// worst_case: "distance" (T = F |CP - CM|, the IAC 2004 paper's) or "normal" (the panel
-  /// model's |arm x F|, SMAD's cp - cg offset normal to the force).
-  std::string torque_arm = "distance";
+  /// worst_case: distance (T = F |CP - CM|, the IAC 2004 paper's) or normal (the panel model's
+  /// |arm x F|, SMAD's cp - cg offset normal to the force).
+  torque_arm_convention torque_arm = torque_arm_convention::distance;
   bool eclipse = true;                ///< time_history: Earth's conical shadow on SRP
   /// The orbit the torques are evaluated on: the case's orbit and propagator over `orbits`
   /// periods every `step` (worst_case: for the highest density and field, the lowest radius and
   /// the field range; time_history: the history itself).
   double orbits = 15.0;
   double step = 30.0;  ///< [s]
-  /// worst_case: published torques printed beside the computed ones, (torque name, value [N m]).
-  std::vector<std::pair<std::string, double>> compare;
+  /// worst_case: published torques printed beside the computed ones, (torque, value [N m]).
+  std::vector<std::pair<disturbance_torque, double>> compare;
   std::string compare_source;  ///< where the compared values come from (report text)
   /// The case's own assumptions (what a paper leaves open), printed as notes of the section.
   std::vector<std::string> assumptions;
 };
 
+/// The body axes by name (actuator_sizing.wheel_axis: 0 x, 1 y, 2 z).
+inline constexpr name_table<int, 3> body_axis_names{{{{0, "x"}, {1, "y"}, {2, "z"}}}, "a body axis"};
+
 /// The `actuator_sizing` analysis: reaction wheel, magnetorquers, momentum unloading and B-dot
 /// detumbling from the result of an earlier disturbance_torques analysis.
 struct actuator_sizing_settings {
-  /// Which worst-case torques the wheel counters (names: aerodynamic, solar_radiation,
-  /// gravity_gradient, magnetic); time_history: the body axis of the wheel instead.
-  std::vector<std::string> wheel_torques = {"aerodynamic", "solar_radiation", "gravity_gradient", "magnetic"};
+  /// Which worst-case torques the wheel counters; time_history: the body axis of the wheel instead.
+  std::vector<disturbance_torque> wheel_torques{disturbance_torques.begin(), disturbance_torques.end()};
   /// Which worst-case torques the magnetorquers of the axes without a wheel counter.
-  std::vector<std::string> magnetorquer_torques = {"aerodynamic", "solar_radiation", "gravity_gradient", "magnetic"};
+  std::vector<disturbance_torque> magnetorquer_torques{disturbance_torques.begin(), disturbance_torques.end()};
   int wheel_axis = 1;                 ///< time_history: 0 x, 1 y (pitch), 2 z
   double wheel_momentum = 4.0;        ///< wheel capacity [N m s], > 0
   double wheel_max_torque = 0.0;      ///< the chosen wheel's torque [N m] (0: not given)
@@ -248,7 +258,7 @@ struct spacecraft_model_settings {
 
 /// Which report files `satforge run --out DIR` writes.
 struct output_settings {
-  std::vector<std::string> formats = {"text", "json", "csv"};  ///< of text, markdown, json, csv
+  std::vector<report_format> formats = {report_format::text, report_format::json, report_format::csv};
 };
 
 /// A whole case.

@@ -6,6 +6,8 @@
 #include <limits>
 #include <string>
 
+#include "satforge/core/name_table.hpp"
+
 namespace satforge {
 
 /// NaN: a value that was not given.
@@ -41,6 +43,10 @@ struct design_frozen_settings {
   double altitude = design_not_given;     ///< mean a - R [m], required
   double inclination = design_not_given;  ///< mean i [rad]; not given: sun-synchronous
 };
+
+/// The Walker pattern types (design_walker.type): delta (nodes over 360 deg) or star (over 180
+/// deg), as design_walker_settings::star.
+inline constexpr name_table<bool, 2> walker_type_names{{{{false, "delta"}, {true, "star"}}}, "a Walker pattern type"};
 
 /// design_walker: every satellite's mean elements of a Walker pattern i:t/p/f.
 struct design_walker_settings {

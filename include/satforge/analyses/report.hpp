@@ -3,10 +3,32 @@
 /// and sources, tables (time series and summary tables) and notes. Writers in io/ turn it into
 /// terminal text, Markdown, summary.json and CSV.
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
+#include "satforge/core/name_table.hpp"
+
 namespace satforge {
+
+/// The files a report is written as (output.formats, the CLI's --format; io/report_writers.hpp).
+enum class report_format {
+  text,      ///< report.txt, the terminal text
+  markdown,  ///< report.md
+  json,      ///< summary.json
+  csv,       ///< one <table name>.csv per table
+};
+
+/// The one name table of report_format.
+inline constexpr name_table<report_format, 4> report_format_names{
+    {{{report_format::text, "text"},
+      {report_format::markdown, "markdown"},
+      {report_format::json, "json"},
+      {report_format::csv, "csv"}}},
+    "a report format"};
+
+/// "text", "markdown", "json" or "csv".
+inline std::string_view to_string(report_format format) { return report_format_names.to_string(format); }
 
 /// A report value: a number or a text.
 using report_value = std::variant<double, std::string>;

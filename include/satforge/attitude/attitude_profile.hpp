@@ -3,6 +3,7 @@
 /// follows a nadir (LVLH), inertial or Sun-pointing attitude along its orbit.
 #include <string_view>
 
+#include "satforge/core/name_table.hpp"
 #include "satforge/core/types.hpp"
 
 namespace satforge {
@@ -23,12 +24,22 @@ enum class attitude_profile {
   sun_pointing,
 };
 
+/// The one name table of attitude_profile ("lvlh" is accepted for nadir).
+inline constexpr name_table<attitude_profile, 3, 1> attitude_profile_names{
+    {{{attitude_profile::nadir, "nadir"},
+      {attitude_profile::inertial, "inertial"},
+      {attitude_profile::sun_pointing, "sun_pointing"}}},
+    "an attitude profile",
+    {{{attitude_profile::nadir, "lvlh"}}}};
+
 /// "nadir", "inertial", "sun_pointing".
-std::string_view to_string(attitude_profile profile);
+inline std::string_view to_string(attitude_profile profile) { return attitude_profile_names.to_string(profile); }
 
 /// Parses "nadir" (also "lvlh"), "inertial", "sun_pointing"; invalid_input naming the value and
 /// listing the accepted names otherwise.
-attitude_profile parse_attitude_profile(std::string_view name);
+inline attitude_profile parse_attitude_profile(std::string_view name) {
+  return attitude_profile_names.parse(name, "attitude profile");
+}
 
 /// Parameters of a profile.
 struct attitude_profile_settings {

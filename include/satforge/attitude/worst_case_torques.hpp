@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "satforge/attitude/disturbance_torque.hpp"
 #include "satforge/core/constants.hpp"
 #include "satforge/core/math.hpp"
 #include "satforge/core/types.hpp"
@@ -66,6 +67,17 @@ struct worst_case_torque {
 struct worst_case_budget {
   worst_case_torque aerodynamic, solar_radiation, gravity_gradient, magnetic;
   double total = 0.0;  ///< sum of the four torques [N m] (all at their worst at once)
+
+  /// The line of `torque`.
+  const worst_case_torque& line(disturbance_torque torque) const {
+    switch (torque) {
+      case disturbance_torque::aerodynamic: return aerodynamic;
+      case disturbance_torque::solar_radiation: return solar_radiation;
+      case disturbance_torque::gravity_gradient: return gravity_gradient;
+      case disturbance_torque::magnetic: break;
+    }
+    return magnetic;
+  }
 };
 
 /// The hand budget of `in`.

@@ -27,6 +27,7 @@
 #include "satforge/atmosphere/nrlmsise00.hpp"
 #include "satforge/atmosphere/space_weather.hpp"
 #include "satforge/core/types.hpp"
+#include "satforge/environment/surface_facing.hpp"
 #include "satforge/frames/local_orbital.hpp"
 #include "satforge/time/eop.hpp"
 #include "satforge/time/epoch.hpp"
@@ -59,6 +60,10 @@ struct surface_orientation {
   /// "ram-facing", "fixed +[0, 1, 0] in rsw" or "custom (attitude profile)".
   std::string describe() const;
 };
+
+/// The orientation `facing` names: ram-facing, or `normal` fixed in the local frame (throws
+/// invalid_input for a zero normal of a local frame; the normal is not used for ram).
+surface_orientation surface_orientation_of(surface_facing facing, const vec3& normal);
 
 /// Settings of an exposure computation along an orbit.
 struct atomic_oxygen_exposure_settings {

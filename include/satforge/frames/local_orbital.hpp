@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "satforge/core/constants.hpp"
+#include "satforge/core/name_table.hpp"
 #include "satforge/core/types.hpp"
 
 namespace satforge {
@@ -18,8 +19,14 @@ namespace satforge {
 /// A local orbital frame type (see the file comment for the axis definitions).
 enum class local_frame { rsw, lvlh, lvlh_ccsds, vnc };
 
+/// The one name table of local_frame ("qsw" and "ric" are accepted for rsw).
+inline constexpr name_table<local_frame, 4, 2> local_frame_names{
+    {{{local_frame::rsw, "rsw"}, {local_frame::lvlh, "lvlh"}, {local_frame::lvlh_ccsds, "lvlh_ccsds"}, {local_frame::vnc, "vnc"}}},
+    "a local orbital frame",
+    {{{local_frame::rsw, "qsw"}, {local_frame::rsw, "ric"}}}};
+
 /// Lower-case name: "rsw", "lvlh", "lvlh_ccsds", "vnc".
-std::string_view to_string(local_frame frame);
+inline std::string_view to_string(local_frame frame) { return local_frame_names.to_string(frame); }
 /// Parses a local frame name (case-insensitive; "qsw" and "ric" are accepted for rsw);
 /// throws invalid_input listing the accepted names.
 local_frame parse_local_frame(std::string_view name);

@@ -30,11 +30,11 @@ std::string render_json(const report& r);
 /// row does not have one cell per column.
 std::string render_csv(const report_table& table);
 
-/// Writes the report into the existing folder `directory`: "text" -> report.txt, "markdown" ->
-/// report.md, "json" -> summary.json, "csv" -> <table name>.csv for every table. Throws
-/// invalid_input for an unknown format, a missing folder, a table name that is not a safe file
-/// name ([A-Za-z0-9_.-], not starting with '.') or is used twice, or a malformed table, all
-/// before anything is written; std::runtime_error if a file cannot be written.
-void write_report_files(const report& r, const std::vector<std::string>& formats, const std::string& directory);
+/// Writes the report into the existing folder `directory`: text -> report.txt, markdown ->
+/// report.md, json -> summary.json, csv -> <table name>.csv for every table. Throws
+/// invalid_input for a missing folder, a table name that is not a safe file name
+/// ([A-Za-z0-9_.-], not starting with '.') or is used twice, or a malformed table, all before
+/// anything is written; std::runtime_error if a file cannot be written.
+void write_report_files(const report& r, const std::vector<report_format>& formats, const std::string& directory);
 
 }  // namespace satforge

@@ -25,15 +25,9 @@
 #include "satforge/forces/force_model_set.hpp"
 #include "satforge/frames/earth_orientation_cache.hpp"
 #include "satforge/integrate/ode_integrator.hpp"
+#include "satforge/propagation/equations_form.hpp"
 
 namespace satforge {
-
-/// Form of the equations of motion.
-enum class equations_form {
-  cowell,                ///< Cartesian r, v
-  modified_equinoctial,  ///< p, f, g, h, k and lambda = L - n0 t (Walker et al. 1985)
-  encke,                 ///< deviation from an osculating Kepler orbit, rectified when it grows
-};
 
 /// Settings of a numerical propagation.
 struct numerical_propagator_settings {

@@ -25,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "satforge/core/name_table.hpp"
 #include "satforge/core/types.hpp"
 #include "satforge/frames/frame_id.hpp"
 #include "satforge/time/eop.hpp"
@@ -41,10 +42,18 @@ enum class sgp4_gravity_model {
   wgs84,      ///< WGS-84: mu 398600.5 km^3/s^2, Re 6378.137 km, EGM-96 J2, J3, J4
 };
 
+/// The one name table of sgp4_gravity_model (propagation.sgp4_constants, Python's `gravity=`),
+/// in the order messages list them: the default first.
+inline constexpr name_table<sgp4_gravity_model, 3> sgp4_gravity_model_names{
+    {{{sgp4_gravity_model::wgs72, "wgs72"},
+      {sgp4_gravity_model::wgs84, "wgs84"},
+      {sgp4_gravity_model::wgs72_old, "wgs72old"}}},
+    "an SGP4 constant set"};
+
 /// Parses "wgs72old", "wgs72" or "wgs84" (case-insensitive); throws invalid_input otherwise.
 sgp4_gravity_model parse_sgp4_gravity_model(std::string_view name);
 /// The name of a constant set ("wgs72old", "wgs72", "wgs84").
-std::string_view to_string(sgp4_gravity_model model);
+inline std::string_view to_string(sgp4_gravity_model model) { return sgp4_gravity_model_names.to_string(model); }
 
 /// One SGP4 constant set in the model's units (AIAA 2006-6753 table 1 / getgravconst).
 struct sgp4_constants {
@@ -77,6 +86,16 @@ double sgp4_brouwer_mean_motion(double n_kozai, double eccentricity, double incl
 /// IAU-82 one in both modes; here 'a' follows AIAA 2006-6753. The two angles differ by < 1e-6
 /// rad, a few metres at geostationary distance; near-Earth satellites do not use the angle.)
 enum class sgp4_opsmode { improved, afspc };
+
+/// The one name table of sgp4_opsmode (propagation.sgp4_opsmode; Python's `opsmode=` also takes
+/// the reference code's letters 'i' and 'a').
+inline constexpr name_table<sgp4_opsmode, 2, 2> sgp4_opsmode_names{
+    {{{sgp4_opsmode::improved, "improved"}, {sgp4_opsmode::afspc, "afspc"}}},
+    "an SGP4 operation mode",
+    {{{sgp4_opsmode::improved, "i"}, {sgp4_opsmode::afspc, "a"}}}};
+
+/// "improved" or "afspc".
+inline std::string_view to_string(sgp4_opsmode mode) { return sgp4_opsmode_names.to_string(mode); }
 
 /// Outcome of one SGP4 evaluation: the published error codes (AIAA 2006-6753 section
 /// "Error codes"; the numbers are those of the reference code). A failed evaluation is an

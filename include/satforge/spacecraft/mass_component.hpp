@@ -5,7 +5,9 @@
 /// Spacecraft Attitude Determination and Control, 2014, sec. 3.3; any mechanics text, e.g.
 /// Meriam & Kraige, Engineering Mechanics: Dynamics, table D/4).
 #include <string>
+#include <string_view>
 
+#include "satforge/core/name_table.hpp"
 #include "satforge/core/types.hpp"
 #include "satforge/spacecraft/mass_properties.hpp"
 
@@ -18,6 +20,18 @@ enum class component_shape {
   box_shell,       ///< mass spread uniformly over the six faces (by area) of a box of edges `size`
   cylinder_shell,  ///< thin-walled open tube (no end caps), radius `radius`, length `length`, axis = component z
 };
+
+/// The one name table of component_shape (spacecraft.components[i].kind), in the order
+/// messages list them.
+inline constexpr name_table<component_shape, 4> component_shape_names{
+    {{{component_shape::solid_box, "solid_box"},
+      {component_shape::box_shell, "box_shell"},
+      {component_shape::point_mass, "point_mass"},
+      {component_shape::cylinder_shell, "cylinder_shell"}}},
+    "a component kind"};
+
+/// "point_mass", "solid_box", "box_shell" or "cylinder_shell".
+inline std::string_view to_string(component_shape shape) { return component_shape_names.to_string(shape); }
 
 /// One component, placed in body axes.
 struct mass_component {

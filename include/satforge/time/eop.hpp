@@ -3,8 +3,10 @@
 /// celestial-pole offsets, read from CelesTrak's EOP-All.csv or IERS finals2000A files and
 /// interpolated linearly in time.
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "satforge/core/name_table.hpp"
 #include "satforge/time/epoch.hpp"
 
 namespace satforge {
@@ -78,6 +80,36 @@ class eop_table {
  private:
   std::vector<row> m_rows;
   std::string m_source;
+};
+
+/// Where the Earth orientation parameters of a case (propagation.eop) or of a Python
+/// propagation (`eop=`) come from.
+enum class eop_source {
+  shipped,  ///< "default": the shipped data_directory()/eop/EOP-All.csv (eop_table::load_default)
+  none,     ///< "none": zero EOP (UT1 = UTC, no polar motion)
+  file,     ///< a CelesTrak CSV or IERS finals2000A file, eop_settings::file
+};
+
+/// The words of eop_source; any other text is the path of a file (eop_source::file).
+inline constexpr name_table<eop_source, 2> eop_source_names{
+    {{{eop_source::shipped, "default"}, {eop_source::none, "none"}}}, "an EOP choice"};
+
+/// The EOP choice: a source and, for eop_source::file, the path.
+struct eop_settings {
+  eop_source source = eop_source::shipped;
+  std::string file;  ///< eop_source::file: the path (as given: the case loader makes it case-relative)
+
+  /// "default", "none" or a file's path (eop_source::file; "" is an error).
+  static eop_settings parse(std::string_view text);
+  /// "default", "none" or the file's path, as a case file writes it.
+  std::string text() const;
+  /// The table of the choice (empty for none); throws invalid_input naming the file.
+  eop_table load() const;
+
+  friend bool operator==(const eop_settings& a, const eop_settings& b) {
+    return a.source == b.source && a.file == b.file;
+  }
+  friend bool operator!=(const eop_settings& a, const eop_settings& b) { return !(a == b); }
 };
 
 }  // namespace satforge

@@ -91,9 +91,12 @@ TEST_CASE("the environment analyses run in order and hand the debris model to im
 TEST_CASE("environment analysis settings are validated, run-time errors name the analysis", "[analyses][environment]") {
   case_settings c = environment_case();
   atomic_oxygen_analysis_settings ao;
-  ao.surface = "sideways";
+  // An unknown surface cannot be set (an enum): its one name table names it where it is parsed.
+  CHECK_THROWS_WITH(surface_facing_names.parse("sideways", "atomic_oxygen.surface"),
+                    Catch::Contains("atomic_oxygen.surface") && Catch::Contains("sideways") && Catch::Contains("ram"));
+  ao.normal = vec3::Zero();
   add(c, "atomic_oxygen", ao);
-  CHECK_THROWS_WITH(c.validate(), Catch::Contains("atomic_oxygen.surface") && Catch::Contains("sideways"));
+  CHECK_THROWS_WITH(c.validate(), Catch::Contains("atomic_oxygen.normal") && Catch::Contains("is not a direction"));
   c.analyses.clear();
   ao = {};
   ao.material = "unobtainium";
@@ -135,7 +138,7 @@ TEST_CASE("atomic_oxygen reads the case's one trajectory: numerical with drag de
   // trajectories agree to millimetres after two days, far inside the density's 40 km scale height
   // (measured: 6e-13 relative in the fluence).
   case_settings point_mass = c;
-  point_mass.propagation.propagator = "numerical";
+  point_mass.propagation.propagator = propagator_kind::numerical;
   point_mass.forces.gravity.model = "point_mass";
   const report two_body_numerical = run_case(point_mass);
   CHECK_THAT(two_body_numerical.sections.at(0).notes.at(0), Catch::Contains("numerical (CVODE Adams"));

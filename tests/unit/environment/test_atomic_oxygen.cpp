@@ -132,3 +132,18 @@ TEST_CASE("fluence along an equatorial orbit: flux, orientation and bookkeeping"
   CHECK_THROWS_AS(integrate_atomic_oxygen(msis(), weather, circular_orbit(r), s), invalid_input);
   CHECK_THROWS_AS(surface_orientation::fixed_in(local_frame::rsw, vec3::Zero()), invalid_input);
 }
+
+TEST_CASE("surface_facing: ram, or the local orbital frames by their own names", "[environment][atomic_oxygen]") {
+  CHECK(surface_orientation_of(surface_facing::ram, vec3::Zero()).type == surface_orientation::kind::ram);
+  for (const auto& [facing, name] : surface_facing_names.entries) {
+    if (facing == surface_facing::ram) continue;
+    const surface_orientation s = surface_orientation_of(facing, vec3(0, 2, 0));
+    CHECK(s.type == surface_orientation::kind::local_frame);
+    CHECK(to_string(s.frame) == name);  // the surface's names are local_frame's names
+    CHECK(s.normal_local == vec3(0, 1, 0));
+  }
+  // The aliases of rsw are parse_local_frame's.
+  CHECK(surface_facing_names.find("qsw") == surface_facing::rsw);
+  CHECK(parse_local_frame("qsw") == local_frame::rsw);
+  CHECK_THROWS_AS(surface_orientation_of(surface_facing::vnc, vec3::Zero()), invalid_input);
+}

@@ -74,11 +74,11 @@ TEST_CASE("case loader: a complete Keplerian case in SI", "[io][case]") {
   CHECK(o.where.line == 6);  // the line of 'keplerian:'
   CHECK(o.where.column == 3);
   CHECK(o.where.key == "orbit.keplerian");
-  CHECK(s.propagation.propagator == "kepler");
+  CHECK(s.propagation.propagator == propagator_kind::kepler);
   CHECK(s.propagation.duration == 86400.0);
   CHECK(s.propagation.step == 600.0);
   CHECK(s.propagation.where.line == 14);
-  CHECK(s.propagation.eop == "default");
+  CHECK(s.propagation.eop.source == eop_source::shipped);
   REQUIRE(s.analyses.size() == 1);
   CHECK(s.analyses[0].type() == "propagate");
   CHECK(s.analyses[0].where.line == 20);
@@ -87,7 +87,7 @@ TEST_CASE("case loader: a complete Keplerian case in SI", "[io][case]") {
   CHECK(p.frames == std::vector<frame_id>{frame_id::gcrf, frame_id::itrf});
   CHECK(p.geodetic);
   CHECK_FALSE(p.elements);
-  CHECK(s.output.formats == std::vector<std::string>{"text", "markdown", "json", "csv"});
+  CHECK(s.output.formats == std::vector{report_format::text, report_format::markdown, report_format::json, report_format::csv});
   CHECK(s.defaults_applied.empty());
 }
 
@@ -101,7 +101,7 @@ TEST_CASE("case loader: a minimal circular case records every default", "[io][ca
   CHECK(s.orbit.gm == constants::earth_gm);
   CHECK(s.propagation.duration == 86400.0);
   CHECK(s.propagation.step == 600.0);
-  CHECK(s.output.formats == std::vector<std::string>{"text", "json", "csv"});
+  CHECK(s.output.formats == std::vector{report_format::text, report_format::json, report_format::csv});
   CHECK(s.defaults_applied == std::vector<std::string>{
                                   "orbit.circular.raan = 0 deg (default)",
                                   "orbit.circular.argument_of_latitude = 0 deg (default)",
@@ -128,7 +128,7 @@ TEST_CASE("case loader: Cartesian vectors with per-component units", "[io][case]
   CHECK(s.start == epoch::parse("2005-01-01T00:00:00 TT"));
   CHECK(s.propagation.duration == 5400.0);
   CHECK(s.propagation.step == 60.0);  // plain number: s
-  CHECK(s.output.formats == std::vector<std::string>{"json"});
+  CHECK(s.output.formats == std::vector{report_format::json});
   // `- propagate:` with an empty value takes every parameter's default.
   CHECK(std::get<propagate_analysis_settings>(s.analyses.at(0).parameters).frames == std::vector<frame_id>{frame_id::gcrf});
 }
@@ -315,7 +315,7 @@ TEST_CASE("case loader: the example in cases/README.md loads", "[io][case]") {
 
 TEST_CASE("case loader: the numerical example in cases/README.md loads", "[io][case]") {
   const case_settings s = load_case_text(readme_example(1), "cases/README.md");
-  CHECK(s.propagation.propagator == "numerical");
+  CHECK(s.propagation.propagator == propagator_kind::numerical);
   CHECK(s.forces.gravity.model == "egm96");
   CHECK(s.forces.gravity.degree == 8);
   CHECK(s.forces.drag.enabled);
@@ -330,10 +330,10 @@ TEST_CASE("case loader: the numerical example in cases/README.md loads", "[io][c
 TEST_CASE("case loader: a complete numerical case in SI", "[io][case][numerical]") {
   const case_settings s = load_case_file(data_dir + "numerical_full.yaml");
   const propagation_settings& p = s.propagation;
-  CHECK(p.propagator == "numerical");
-  CHECK(p.equations == "cowell");
+  CHECK(p.propagator == propagator_kind::numerical);
+  CHECK(p.equations == equations_form::cowell);
   CHECK(p.position_tolerance == 1e-3);  // 1 mm
-  CHECK(p.eop == "none");
+  CHECK(p.eop.source == eop_source::none);
   CHECK(p.duration == 7200.0);
   CHECK(p.step == 60.0);
   const spacecraft_settings& sc = s.spacecraft;
@@ -374,7 +374,7 @@ TEST_CASE("case loader: numerical defaults, drag: true and srp: {shadow: cylindr
   CHECK_FALSE(s.forces.relativity);
   CHECK(s.spacecraft.mass == 100.0);
   CHECK(s.spacecraft.reflectivity_coefficient == 1.3);
-  CHECK(s.propagation.equations == "equinoctial");
+  CHECK(s.propagation.equations == equations_form::modified_equinoctial);
   CHECK(s.propagation.position_tolerance == 1e-5);
   CHECK(s.defaults_applied == std::vector<std::string>{
                                   "orbit.keplerian.raan = 0 deg (default)",
@@ -436,7 +436,7 @@ TEST_CASE("case loader: other numerical forms", "[io][case][numerical]") {
                                                 "eop: eop/finals.csv}\nanalyses: [propagate]\n"),
                      "cases/x.yaml");
   CHECK(s.propagation.position_tolerance == 0.5);  // plain number: m
-  CHECK(s.propagation.eop == "cases/eop/finals.csv");  // relative to the case file's folder
+  CHECK(s.propagation.eop.file == "cases/eop/finals.csv");  // relative to the case file's folder
 }
 
 TEST_CASE("case loader: kepler and j2_secular cases record no numerical defaults", "[io][case][numerical]") {
@@ -448,7 +448,7 @@ TEST_CASE("case loader: kepler and j2_secular cases record no numerical defaults
   const case_settings j2 = load_case_text(with_orbit(good_keplerian, "propagation: {propagator: j2_secular}\n"
                                                                      "analyses: [propagate]\n"),
                                           "x.yaml");
-  CHECK(j2.propagation.propagator == "j2_secular");
+  CHECK(j2.propagation.propagator == propagator_kind::j2_secular);
   for (const std::string& d : j2.defaults_applied) CHECK_THAT(d, !StartsWith("forces."));
 }
 

@@ -110,9 +110,11 @@ TEST_CASE("validate: names, lists and frames", "[io][validate]") {
   s.name.clear();
   CHECK(error_of(s) == "<input>: name: value '' is empty: expected a case name");
   s = valid_case();
-  s.propagation.propagator = "sgp8";
-  CHECK_THAT(error_of(s), Contains("propagation.propagator: value 'sgp8' is not a known propagator: expected kepler"));
-  s.propagation.propagator = "sgp4";  // needs orbit.tle
+  // An unknown name cannot be set (an enum): the one name table names it where it is parsed.
+  CHECK_THROWS_WITH(propagator_kind_names.parse("sgp8", "propagation.propagator"),
+                    "propagation.propagator: value 'sgp8' is not a known propagator (did you mean 'sgp4'?): expected "
+                    "one of kepler, numerical, j2_secular, sgp4");
+  s.propagation.propagator = propagator_kind::sgp4;  // needs orbit.tle
   CHECK_THAT(error_of(s), Contains("propagation.propagator: value 'sgp4' needs mean elements, but the orbit is given as orbit."));
   s = valid_case();
   s.analyses.clear();
@@ -131,9 +133,9 @@ TEST_CASE("validate: names, lists and frames", "[io][validate]") {
   std::get<propagate_analysis_settings>(s.analyses[0].parameters).frames.clear();
   CHECK_THAT(error_of(s), Contains("analyses[0].propagate.frames: value [] is empty"));
   s = valid_case();
-  s.output.formats = {"text", "pdf"};
-  CHECK_THAT(error_of(s), Contains("output.formats[1]: value 'pdf' is not a report format: expected text, markdown, json or csv"));
-  s.output.formats = {"csv", "csv"};
+  CHECK_THROWS_WITH(report_format_names.parse("pdf", "output.formats[1]"),
+                    "output.formats[1]: value 'pdf' is not a report format: expected one of text, markdown, json, csv");
+  s.output.formats = {report_format::csv, report_format::csv};
   CHECK_THAT(error_of(s), Contains("output.formats[1]: value 'csv' is listed twice"));
   s = valid_case();
   s.orbit.kind = orbit_settings::form::cartesian;
@@ -163,7 +165,7 @@ namespace {
 /// valid_case() with the numerical propagator.
 case_settings numerical_case() {
   case_settings s = valid_case();
-  s.propagation.propagator = "numerical";
+  s.propagation.propagator = propagator_kind::numerical;
   return s;
 }
 
@@ -182,7 +184,7 @@ TEST_CASE("validate: a valid numerical case passes", "[io][validate][numerical]"
   s.forces.third_bodies = {"moon", "sun"};
   s.forces.relativity = true;
   s.spacecraft = {5.0, 0.0, 0.0, 0.0, 2.0};  // the limits: areas and Cd >= 0, Cr <= 2
-  s.propagation.equations = "cowell";
+  s.propagation.equations = equations_form::cowell;
   s.propagation.position_tolerance = 1e3;  // the largest allowed
   CHECK_NOTHROW(s.validate());
   s.forces.gravity = {"point_mass", 5, 9};  // degree and order unused for GM only
@@ -246,12 +248,11 @@ TEST_CASE("validate: force names and gravity degree and order", "[io][validate][
                        "once");
   s.forces.third_bodies = {"jupiter"};
   CHECK_THAT(error_of(s), Contains("forces.third_body[0]: value 'jupiter' is not a third body: expected sun or moon"));
+  CHECK_THROWS_WITH(equations_form_names.parse("gauss", "propagation.equations"),
+                    "propagation.equations: value 'gauss' is not a known form of the equations of motion: expected "
+                    "one of equinoctial, cowell, encke");
   s = numerical_case();
-  s.propagation.equations = "gauss";
-  CHECK_THAT(error_of(s), Contains("propagation.equations: value 'gauss' is not a known form of the equations of "
-                                   "motion: expected equinoctial, cowell or encke"));
-  s = numerical_case();
-  s.propagation.eop.clear();
+  s.propagation.eop = {eop_source::file, ""};
   CHECK_THAT(error_of(s), Contains("propagation.eop: value '' is empty"));
 }
 
@@ -263,14 +264,14 @@ TEST_CASE("validate: numerical settings with another propagator", "[io][validate
                        "kepler: expected propagation.propagator: numerical (or the default forces)");
   s = valid_case();
   s.forces.third_bodies = {"sun"};
-  s.propagation.propagator = "j2_secular";
+  s.propagation.propagator = propagator_kind::j2_secular;
   CHECK_THAT(error_of(s), Contains("forces: forces are used only by propagator: numerical, but propagation.propagator "
                                    "is j2_secular"));
   s = valid_case();
   s.spacecraft.mass = 55.0;
   CHECK_THAT(error_of(s), Contains("spacecraft: spacecraft properties are used only by propagator: numerical"));
   s = valid_case();
-  s.propagation.equations = "cowell";
+  s.propagation.equations = equations_form::cowell;
   CHECK(error_of(s) == "<input>: propagation.equations: value 'cowell' is used only by propagator: numerical, but "
                        "propagation.propagator is kepler: expected propagation.propagator: numerical (or the default "
                        "equinoctial)");
@@ -278,13 +279,13 @@ TEST_CASE("validate: numerical settings with another propagator", "[io][validate
   s.propagation.position_tolerance = 1e-3;
   CHECK_THAT(error_of(s), Contains("propagation.position_tolerance: value 0.001 m is used only by propagator: numerical"));
   s = valid_case();
-  s.propagation.eop = "none";  // EOP serve every propagator (ITRF output, geodetic coordinates)
+  s.propagation.eop = {eop_source::none, {}};  // EOP serve every propagator (ITRF output, geodetic coordinates)
   CHECK_NOTHROW(s.validate());
 }
 
 TEST_CASE("validate: j2_secular needs an ellipse", "[io][validate][numerical]") {
   case_settings s = valid_case();
-  s.propagation.propagator = "j2_secular";
+  s.propagation.propagator = propagator_kind::j2_secular;
   CHECK_NOTHROW(s.validate());
   s.orbit.eccentricity = 1.5;
   s.orbit.semi_major_axis = -20000e3;
@@ -292,7 +293,7 @@ TEST_CASE("validate: j2_secular needs an ellipse", "[io][validate][numerical]") 
                        "expected e < 1 for propagator: j2_secular (kepler or numerical for e >= 1)");
   // Cartesian: v = 11 km/s at 7000 km is above escape speed (sqrt(2 GM / r) = 10.67 km/s), so e > 1.
   s = valid_case();
-  s.propagation.propagator = "j2_secular";
+  s.propagation.propagator = propagator_kind::j2_secular;
   s.orbit.kind = orbit_settings::form::cartesian;
   s.orbit.position = {7000e3, 0, 0};
   s.orbit.velocity = {0, 11e3, 0};

@@ -195,7 +195,8 @@ TEST_CASE("markdown: headings, tables and shortened series", "[io][writers]") {
 TEST_CASE("write_report_files: writes the chosen formats", "[io][writers]") {
   const temp_folder dir;
   const report r = sample_report();
-  write_report_files(r, {"text", "markdown", "json", "csv"}, dir.path.string());
+  write_report_files(r, {report_format::text, report_format::markdown, report_format::json, report_format::csv},
+                     dir.path.string());
   CHECK(read_file(dir.path / "report.txt") == render_text(r));
   CHECK(read_file(dir.path / "report.md") == render_markdown(r));
   CHECK(read_file(dir.path / "summary.json") == render_json(r));
@@ -204,19 +205,20 @@ TEST_CASE("write_report_files: writes the chosen formats", "[io][writers]") {
   CHECK(dir.count() == 5);
 
   const temp_folder only_json;
-  write_report_files(r, {"json"}, only_json.path.string());
+  write_report_files(r, {report_format::json}, only_json.path.string());
   CHECK(only_json.count() == 1);
 }
 
 TEST_CASE("write_report_files: bad requests write nothing", "[io][writers]") {
   const temp_folder dir;
   report r = sample_report();
-  CHECK_THROWS_WITH(write_report_files(r, {"text", "pdf"}, dir.path.string()),
-                    "report format 'pdf' is unknown: expected text, markdown, json or csv");
-  CHECK_THROWS_WITH(write_report_files(r, {"text"}, (dir.path / "missing").string()), Contains("does not exist"));
+  CHECK_THROWS_WITH(write_report_files(r, {report_format::text}, (dir.path / "missing").string()),
+                    Contains("does not exist"));
   r.sections[0].tables[0].name = "../escape";
-  CHECK_THROWS_WITH(write_report_files(r, {"text", "csv"}, dir.path.string()), Contains("is not a safe file name"));
+  CHECK_THROWS_WITH(write_report_files(r, {report_format::text, report_format::csv}, dir.path.string()),
+                    Contains("is not a safe file name"));
   r.sections[0].tables[0].name = "state_gcrf";
-  CHECK_THROWS_WITH(write_report_files(r, {"text", "csv"}, dir.path.string()), Contains("is used twice"));
+  CHECK_THROWS_WITH(write_report_files(r, {report_format::text, report_format::csv}, dir.path.string()),
+                    Contains("is used twice"));
   CHECK(dir.count() == 0);
 }

@@ -116,3 +116,15 @@ TEST_CASE("data_directory: override, environment, build tree", "[core][data]") {
   CHECK(eop_table::load_default().source() == std::string(SATFORGE_SOURCE_DIR) + "/data/eop/EOP-All.csv");
   set_data_directory("");
 }
+
+TEST_CASE("eop_settings: default, none or a file path", "[time][eop]") {
+  CHECK(eop_settings::parse("default") == eop_settings{eop_source::shipped, {}});
+  CHECK(eop_settings::parse("none") == eop_settings{eop_source::none, {}});
+  CHECK(eop_settings::parse("eop/finals2000A.all") == eop_settings{eop_source::file, "eop/finals2000A.all"});
+  CHECK_THROWS_WITH(eop_settings::parse(""), Contains("value '' is empty"));
+  for (const char* text : {"default", "none", "eop/finals2000A.all"}) CHECK(eop_settings::parse(text).text() == text);
+  CHECK(eop_settings{eop_source::none, {}}.load().empty());
+  // The shipped file is the one load_default reads.
+  CHECK(eop_settings{}.load().size() == eop_table::load_default().size());
+  CHECK_THROWS_WITH(eop_settings::parse("no/such/eop.csv").load(), Contains("no/such/eop.csv"));
+}
