@@ -119,13 +119,10 @@ void bind_numerical(py::module_& m) {
         const built_force_model model =
             make_force_model(fs, sc, air, space_weather ? space_weather->settings : space_weather_settings{});
         numerical_propagator_settings ns;
-        if (equations == "cowell") ns.form = equations_form::cowell;
-        else if (equations == "encke") ns.form = equations_form::encke;
-        else if (equations != "equinoctial") throw invalid_input("equations '" + equations + "': expected equinoctial, cowell or encke");
+        ns.form = equations_form_names.parse(equations, "equations");
         ns.position_tolerance = position_tolerance;
         ns.central_gm = model.central_gm;
-        const eop_table eop = eop_choice == "none" ? eop_table{}
-                              : eop_table::load(eop_choice == "default" ? data_path("eop/EOP-All.csv") : eop_choice);
+        const eop_table eop = eop_settings::parse(eop_choice).load();
         if (times.ndim() != 1) throw invalid_input("times: expected a 1-D array of seconds since the start");
         const std::vector<double> grid(times.data(), times.data() + times.shape(0));
         const std::vector<orbit_event> detectors = events_from(events, start, grid.empty() ? 0.0 : grid.back(), eop, fs);

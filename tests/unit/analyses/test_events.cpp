@@ -113,10 +113,10 @@ TEST_CASE("events: nodes and apsides over a day, two-body, against Kepler's laws
   c.orbit.inclination = 51.6 * deg;
   c.orbit.argument_of_periapsis = omega;
   c.orbit.anomaly = nu0;
-  c.propagation.propagator = "numerical";
+  c.propagation.propagator = propagator_kind::numerical;
   c.propagation.duration = 86400.0;
   c.propagation.step = 3600.0;
-  c.propagation.eop = "none";
+  c.propagation.eop = eop_settings::parse("none");
   c.forces.gravity = {"point_mass", 0, 0};
   for (event_kind k : {event_kind::ascending_node, event_kind::descending_node, event_kind::periapsis,
                        event_kind::apoapsis}) {

@@ -122,7 +122,7 @@ TEST_CASE("case loader errors: forces.ephemeris", "[io][case][constants][ephemer
   CHECK_THROWS_WITH(s.validate(), StartsWith("x.yaml: forces.ephemeris.file: value '' is empty"));
   // Forces (and so an ephemeris) only with the numerical propagator.
   s.forces.ephemeris = ephemeris_from_text("analytic");
-  s.propagation.propagator = "kepler";
+  s.propagation.propagator = propagator_kind::kepler;
   CHECK_THROWS_WITH(s.validate(), Contains("forces: forces are used only by propagator: numerical"));
 }
 

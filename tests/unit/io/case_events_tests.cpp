@@ -120,7 +120,7 @@ TEST_CASE("validate: events built in code", "[io][validate][events]") {
   s.propagation.events[0].event = crossing_event_settings{event_kind::manoeuvre};
   CHECK_THAT(error_of(s), Contains("propagation.events[0]: value 'manoeuvre' needs parameters"));
   s.propagation.events = {event_settings::crossing(event_kind::umbra)};
-  s.propagation.propagator = "kepler";
+  s.propagation.propagator = propagator_kind::kepler;
   CHECK_THAT(error_of(s), Contains("propagation.events: value [umbra] is used only by propagator: "
                                             "numerical"));
   CHECK_THROWS_WITH(event_settings::crossing(event_kind::altitude), Contains("event 'altitude' needs parameters"));
