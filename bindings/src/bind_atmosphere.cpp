@@ -92,11 +92,12 @@ shared_atmosphere cached_atmosphere(const atmosphere_settings& settings,
   };
   thread_local std::map<std::string, entry> models;
   char key[256];
-  std::snprintf(key, sizeof key, "%s|%.17g|%.17g|%.17g|%.17g|%p", settings.model.c_str(), settings.rho0, settings.h0,
+  std::snprintf(key, sizeof key, "%d|%.17g|%.17g|%.17g|%.17g|%p", static_cast<int>(settings.model), settings.rho0, settings.h0,
                 settings.scale_height, settings.harris_priester_exponent, static_cast<const void*>(space_weather.get()));
   if (auto it = models.find(key); it != models.end()) return it->second.model;
   if (models.size() >= 16) models.clear();
-  if (settings.model == "jb2008" && space_weather && space_weather->settings.kind != space_weather_settings::source::jb2008) {
+  if (settings.model == atmosphere_kind::jb2008 && space_weather &&
+      space_weather->settings.kind != space_weather_settings::source::jb2008) {
     throw invalid_input("space_weather: " + describe_space_weather(space_weather->settings) +
                         " is given for jb2008, which reads SOLFSMY.TXT and DTCFILE.TXT: expected SpaceWeather.jb2008(), "
                         "SpaceWeather.jb2008(solfsmy, dtcfile), SpaceWeather.jb2008_constant(Jb2008Indices) or None");
@@ -332,7 +333,7 @@ the static methods; a file is read once, when the source is made.)doc")
 
   m.attr("model_names") = [] {
     std::vector<std::string> names;
-    for (std::string_view n : atmosphere_model_names) names.emplace_back(n);
+    for (std::string_view n : atmosphere_kind_names.names()) names.emplace_back(n);
     return names;
   }();
 
@@ -381,7 +382,10 @@ the static methods; a file is read once, when the source is made.)doc")
   // Registered before _density so that its signature (and the type stubs) name AtmosphereSettings.
   py::class_<atmosphere_settings>(m, "AtmosphereSettings", "An atmosphere model and its parameters (a case's environment).")
       .def(py::init<>())
-      .def_readwrite("model", &atmosphere_settings::model)
+      .def_property(
+          "model", [](const atmosphere_settings& s) { return std::string(to_string(s.model)); },
+          [](atmosphere_settings& s, const std::string& name) { s.model = atmosphere_kind_names.parse(name, "atmosphere"); },
+          "The model's name, one of model_names.")
       .def_readwrite("rho0", &atmosphere_settings::rho0)
       .def_readwrite("h0", &atmosphere_settings::h0)
       .def_readwrite("scale_height", &atmosphere_settings::scale_height)

@@ -177,7 +177,7 @@ void bind_attitude(py::module_& m) {
         torque_environment env;
         if (!atmosphere.empty()) {
           atmosphere_settings model;
-          model.model = atmosphere;
+          model.model = atmosphere_kind_names.parse(atmosphere, "atmosphere");
           env.atmosphere = make_atmosphere(model);
         }
         if (field) env.field = std::make_shared<const igrf_model>(igrf_model::load_default());

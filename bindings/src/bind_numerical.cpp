@@ -115,7 +115,7 @@ void bind_numerical(py::module_& m) {
         fs.ephemeris = ephemeris_from_text(ephemeris);
         spacecraft_settings sc{mass, drag_area, drag_coefficient, srp_area, reflectivity_coefficient};
         atmosphere_settings air;
-        air.model = atmosphere;
+        air.model = atmosphere_kind_names.parse(atmosphere, "atmosphere");
         const built_force_model model =
             make_force_model(fs, sc, air, space_weather ? space_weather->settings : space_weather_settings{});
         numerical_propagator_settings ns;

@@ -151,7 +151,7 @@ void check_space_weather_coverage(const case_settings& c) {
                           " and 3 days before), fallback_to_predictions: true, or constant or monthly indices");
     }
   }
-  if (env.atmosphere.model == "jb2008") {
+  if (env.atmosphere.model == atmosphere_kind::jb2008) {
     // JB2008's own indices: SOLFSMY.TXT up to 5 days back (Y10), DTCFILE.TXT hourly.
     try {
       check_jb2008_covers(make_jb2008_atmosphere(env.space_weather), c.start, end);

@@ -10,7 +10,6 @@
 #include <string>
 #include <string_view>
 
-#include "satforge/atmosphere/atmosphere_settings.hpp"
 #include "satforge/core/constants.hpp"
 #include "satforge/core/math.hpp"
 #include "satforge/frames/frame_id.hpp"
@@ -178,12 +177,6 @@ inline std::string order_expected(const gravity_model_rule& r, int degree) {
   return "an integer in [0, " + std::to_string(degree) + "] (0 <= order <= degree)";
 }
 
-/// Atmosphere models (environment.atmosphere): the factory's names.
-inline constexpr const auto& atmospheres = atmosphere_model_names;
-/// The atmosphere given by rho0, h0 and scale_height (and the only one that takes them).
-inline constexpr std::string_view simple_exponential = "simple_exponential";
-/// The atmosphere that reads its own indices (environment.space_weather: {jb2008: ...}).
-inline constexpr std::string_view jb2008_model = "jb2008";
 /// Shadow models of solar radiation pressure (forces.srp.shadow).
 inline constexpr std::array<std::string_view, 3> shadows{"none", "cylindrical", "conical"};
 /// Third bodies (forces.third_body).

@@ -401,16 +401,13 @@ void validate_space_weather(const space_weather_settings& w, const input_locatio
 void environment_settings::validate() const {
   const input_location& at = where;
   const atmosphere_settings& a = atmosphere;
-  if (!rules::is_one_of(a.model, rules::atmospheres)) {
-    fail(at, "environment.atmosphere", quoted(a.model), "is not a known atmosphere", rules::one_of(rules::atmospheres));
-  }
   check(at, "environment.harris_priester_exponent", a.harris_priester_exponent, rules::cosine_exponent);
-  if (a.model == rules::simple_exponential) {
+  if (a.model == atmosphere_kind::simple_exponential) {
     check(at, "environment.rho0", a.rho0, rules::density);
     check(at, "environment.h0", a.h0, rules::reference_height);
     check(at, "environment.scale_height", a.scale_height, rules::scale_height);
   } else {
-    const std::string problem = "is given for atmosphere " + a.model;
+    const std::string problem = "is given for atmosphere " + std::string(to_string(a.model));
     const std::string expected = "rho0, h0 and scale_height only with atmosphere: simple_exponential (else 0)";
     if (a.rho0 != 0.0) fail(at, "environment.rho0", rules::shown(a.rho0, rules::density), problem, expected);
     if (a.h0 != 0.0) fail(at, "environment.h0", rules::shown(a.h0, rules::reference_height), problem, expected);
@@ -418,8 +415,8 @@ void environment_settings::validate() const {
       fail(at, "environment.scale_height", rules::shown(a.scale_height, rules::scale_height), problem, expected);
     }
   }
-  if (space_weather.kind == space_weather_settings::source::jb2008 && a.model != rules::jb2008_model) {
-    fail(at, "environment.space_weather.jb2008", "{...}", "is given for atmosphere " + a.model,
+  if (space_weather.kind == space_weather_settings::source::jb2008 && a.model != atmosphere_kind::jb2008) {
+    fail(at, "environment.space_weather.jb2008", "{...}", "is given for atmosphere " + std::string(to_string(a.model)),
          "space_weather: {jb2008: ...} only with atmosphere: jb2008");
   }
   validate_space_weather(space_weather, at);

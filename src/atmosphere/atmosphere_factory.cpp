@@ -37,24 +37,21 @@ std::string jb2008_inputs_text(const space_weather_settings& s) {
            atmosphere_text("Y10 = %g, Y10B = %g sfu, dTc = %g K", c.y10, c.y10b, c.dstdtc);
   }
   const bool shipped = s.kind != space_weather_settings::source::jb2008 ||
-                       (s.jb2008_solfsmy == "default" && s.jb2008_dtcfile == "default");
+                       (is_shipped_file(s.jb2008_solfsmy) && is_shipped_file(s.jb2008_dtcfile));
   if (shipped) {
     return "indices from data/space_weather/SOLFSMY.TXT and DTCFILE.TXT (Space Environment Technologies, "
            "1997-01-06 to 2026-01-30)";
   }
   auto name = [](const std::string& path, const char* shipped_name) {
-    return path == "default" ? "default (data/space_weather/" + std::string(shipped_name) + ")" : path;
+    return is_shipped_file(path) ? "default (data/space_weather/" + std::string(shipped_name) + ")" : path;
   };
   return "indices from SOLFSMY " + name(s.jb2008_solfsmy, "SOLFSMY.TXT") + " and DTCFILE " +
          name(s.jb2008_dtcfile, "DTCFILE.TXT");
 }
 
-void unknown_atmosphere(const std::string& model) {
-  std::string names;
-  for (std::size_t i = 0; i < atmosphere_model_names.size(); ++i) {
-    names += (i == 0 ? "" : i + 1 == atmosphere_model_names.size() ? " or " : ", ") + std::string(atmosphere_model_names[i]);
-  }
-  throw invalid_input("atmosphere: value '" + model + "' is unknown: expected " + names);
+void unknown_atmosphere(atmosphere_kind model) {
+  throw invalid_input("atmosphere: value " + std::to_string(static_cast<int>(model)) + " is not " +
+                      std::string(atmosphere_kind_names.what) + ": expected " + atmosphere_kind_names.one_of());
 }
 
 }  // namespace detail
@@ -62,12 +59,12 @@ void unknown_atmosphere(const std::string& model) {
 namespace {
 
 std::string file_path(const space_weather_settings& s) {
-  return s.file == "default" ? data_path("space_weather/SW-All.csv") : s.file;
+  return is_shipped_file(s.file) ? data_path("space_weather/SW-All.csv") : s.file;
 }
 
 }  // namespace
 
-bool atmosphere_uses_space_weather(const std::string& model) { return model == "nrlmsise00"; }
+bool atmosphere_uses_space_weather(atmosphere_kind model) { return model == atmosphere_kind::nrlmsise00; }
 
 std::shared_ptr<const space_weather_provider> make_space_weather(const space_weather_settings& s) {
   switch (s.kind) {
@@ -104,7 +101,7 @@ std::string describe_space_weather(const space_weather_settings& s) {
     case space_weather_settings::source::jb2008:
       return "JB2008 " + detail::jb2008_inputs_text(s);
     case space_weather_settings::source::file: {
-      std::string text = "space-weather file " + (s.file == "default" ? std::string("default (data/space_weather/SW-All.csv)") : s.file);
+      std::string text = "space-weather file " + (is_shipped_file(s.file) ? std::string("default (data/space_weather/SW-All.csv)") : s.file);
       if (!s.fallback_to_predictions) return text + ", observed and daily predicted rows only";
       text += ", monthly predictions past the daily rows";
       if (std::isfinite(s.predicted_ap)) text += atmosphere_text(" (predicted Ap = %g)", s.predicted_ap);
@@ -126,9 +123,9 @@ jb2008_atmosphere make_jb2008_atmosphere(const space_weather_settings& s) {
   for (const std::string* path : {&s.jb2008_solfsmy, &s.jb2008_dtcfile}) {
     if (path->empty()) throw invalid_input("JB2008 space weather: a file name is empty: expected default or a path");
   }
-  if (s.jb2008_solfsmy == "default" && s.jb2008_dtcfile == "default") return jb2008_atmosphere::load_default();
-  return jb2008_atmosphere::load(s.jb2008_solfsmy == "default" ? jb2008_atmosphere::default_solar_path() : s.jb2008_solfsmy,
-                                 s.jb2008_dtcfile == "default" ? jb2008_atmosphere::default_dtc_path() : s.jb2008_dtcfile);
+  if (is_shipped_file(s.jb2008_solfsmy) && is_shipped_file(s.jb2008_dtcfile)) return jb2008_atmosphere::load_default();
+  return jb2008_atmosphere::load(is_shipped_file(s.jb2008_solfsmy) ? jb2008_atmosphere::default_solar_path() : s.jb2008_solfsmy,
+                                 is_shipped_file(s.jb2008_dtcfile) ? jb2008_atmosphere::default_dtc_path() : s.jb2008_dtcfile);
 }
 
 void check_jb2008_covers(const jb2008_atmosphere& model, const epoch& from, const epoch& to) {

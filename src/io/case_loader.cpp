@@ -137,10 +137,7 @@ class case_reader {
   /// true/false (as yaml_value::as_bool), or nullopt for a map (read by the caller).
   static std::optional<bool> switch_or_map(const yaml_value& v, std::string_view expected) {
     if (v.node().IsMap()) return std::nullopt;
-    const std::string s = v.as_text(expected);
-    if (s == "true" || s == "True" || s == "TRUE") return true;
-    if (s == "false" || s == "False" || s == "FALSE") return false;
-    v.fail("value '" + s + "' is not a boolean", expected);
+    return v.as_bool(expected);
   }
 
   /// An optional boolean `<map key>.<name>`, or `fallback` (recorded as a default).
@@ -851,55 +848,58 @@ class case_reader {
                     "harris_priester (harris_priester_exponent) | nrlmsise00 | jb2008) and space_weather");
     }
     if (auto a = entry(m, "atmosphere")) {
-      d.model = read_name(*a, to_vector(rules::atmospheres), "a known atmosphere");
+      d.model = read_choice(*a, atmosphere_kind_names);
       env.where = a->location();
     } else {
-      note_default(key + ".atmosphere", d.model);
+      note_default(key + ".atmosphere", std::string(to_string(d.model)));
     }
+    const std::string model(to_string(d.model));
     // Each atmosphere's own parameters, and only those.
     struct parameter {
-      std::string_view name, atmosphere;
+      std::string_view name;
+      atmosphere_kind atmosphere;
     };
-    for (const parameter& p : {parameter{"rho0", rules::simple_exponential}, parameter{"h0", rules::simple_exponential},
-                               parameter{"scale_height", rules::simple_exponential},
-                               parameter{"harris_priester_exponent", "harris_priester"}}) {
+    for (const parameter& p : {parameter{"rho0", atmosphere_kind::simple_exponential},
+                               parameter{"h0", atmosphere_kind::simple_exponential},
+                               parameter{"scale_height", atmosphere_kind::simple_exponential},
+                               parameter{"harris_priester_exponent", atmosphere_kind::harris_priester}}) {
       if (auto given = entry(m, p.name); given && d.model != p.atmosphere) {
-        given->fail("value '" + given->written() + "' is given for atmosphere " + d.model,
-                    std::string(p.name) + " only with atmosphere: " + std::string(p.atmosphere));
+        given->fail("value '" + given->written() + "' is given for atmosphere " + model,
+                    std::string(p.name) + " only with atmosphere: " + std::string(to_string(p.atmosphere)));
       }
     }
     const bool uses_space_weather = atmosphere_uses_space_weather(d.model);
     if (auto w = entry(m, "space_weather")) {
-      if (!uses_space_weather && !m_space_weather_analysis && d.model != rules::jb2008_model) {
+      if (!uses_space_weather && !m_space_weather_analysis && d.model != atmosphere_kind::jb2008) {
         std::vector<std::string_view> users;  // the models that read indices
-        for (std::string_view name : rules::atmospheres) {
-          if (atmosphere_uses_space_weather(std::string(name))) users.push_back(name);
+        for (const auto& [kind, name] : atmosphere_kind_names.entries) {
+          if (atmosphere_uses_space_weather(kind)) users.push_back(name);
         }
-        w->fail("value '" + w->written() + "' is given for atmosphere " + d.model + ", which uses no space weather",
+        w->fail("value '" + w->written() + "' is given for atmosphere " + model + ", which uses no space weather",
                 "space_weather only with atmosphere: " + io_detail::join_names(users) + ", or with an analysis that " +
                     "reads it: " + analyses_where(&analysis_info::reads_f107_ap) +
                     (w->node().IsMap() && w->node()["jb2008"] ? "; {jb2008: ...} only with atmosphere: jb2008" : ""));
       }
       read_space_weather(*w);
-      if (d.model == rules::jb2008_model && env.space_weather.kind != space_weather_settings::source::jb2008 &&
+      if (d.model == atmosphere_kind::jb2008 && env.space_weather.kind != space_weather_settings::source::jb2008 &&
           !m_space_weather_analysis) {
         w->fail("value '" + w->written() + "' is a CSSI source (F10.7, Ap) given for atmosphere jb2008, which reads "
                 "SOLFSMY.TXT and DTCFILE.TXT", std::string(jb2008_space_weather_expected));
       }
     } else if (uses_space_weather) {
       note_default(key + ".space_weather", "default (data/space_weather/SW-All.csv, no fallback to predictions)");
-    } else if (d.model == rules::jb2008_model) {
+    } else if (d.model == atmosphere_kind::jb2008) {
       note_default(key + ".space_weather", m_space_weather_analysis
                                                ? "default (data/space_weather/SW-All.csv for the analyses; JB2008 "
                                                  "reads data/space_weather/SOLFSMY.TXT and DTCFILE.TXT)"
                                                : "{jb2008: default} (data/space_weather/SOLFSMY.TXT and DTCFILE.TXT)");
     }
-    if (d.model == "harris_priester") {
+    if (d.model == atmosphere_kind::harris_priester) {
       d.harris_priester_exponent = optional_quantity(m, key, "harris_priester_exponent", dimension::dimensionless, "",
                                                      rules::cosine_exponent, defaults.harris_priester_exponent);
       return;
     }
-    if (d.model != rules::simple_exponential) return;
+    if (d.model != atmosphere_kind::simple_exponential) return;
     const std::string needed = " for atmosphere simple_exponential, e.g. ";
     d.rho0 = read_density(m->require("rho0", "a density > 0" + needed + "3.614e-13 kg/m^3"), rules::density);
     d.h0 = m->require("h0", "a height >= 0" + needed + "700 km")
@@ -915,6 +915,11 @@ class case_reader {
     return (std::filesystem::path(m_out.file).parent_path() / path).lexically_normal().string();
   }
 
+  /// A data file as written: default (the shipped one, kept as the word), or a path (case_relative).
+  std::string data_file(const std::string& written) const {
+    return is_shipped_file(written) ? written : case_relative(written);
+  }
+
   /// environment.space_weather: default | a file path | {file: ..., fallback_to_predictions,
   /// predicted_ap} | {constant: {f107, f107a, ap}} | {monthly_f107: {year: [12 values]}, ap}.
   void read_space_weather(const yaml_value& v) {
@@ -927,42 +932,43 @@ class case_reader {
         std::string(jb2008_space_weather_expected);
     if (!v.node().IsMap()) {
       w.kind = source::file;
-      const std::string text = v.as_nonempty_text(expected);
-      w.file = text == "default" ? text : case_relative(text);
+      w.file = data_file(v.as_nonempty_text(expected));
       return;
     }
     const yaml_map m = v.as_map({"file", "fallback_to_predictions", "predicted_ap", "constant", "monthly_f107", "ap",
                                  "jb2008"},
                                 expected);
     std::optional<yaml_value> form;
-    for (std::string_view name : {"file", "constant", "monthly_f107", "jb2008"}) {
+    source kind = source::file;
+    for (const auto& [k, name] : space_weather_source_names.entries) {
       if (auto given = m.find(name)) {
         if (form) given->fail("a second space-weather source (" + form->key() + " is given at " + form->position() + ")", expected);
         form = given;
+        kind = k;
       }
     }
     if (!form) v.fail("no space-weather source is given", expected);
-    const std::string name = form->key().substr(form->key().rfind('.') + 1);
+    const std::string name(space_weather_source_names.to_string(kind));
     // Keys that belong to one form only.
     struct option {
-      std::string_view name, form;
+      std::string_view name;
+      source form;
     };
-    for (const option& o : {option{"fallback_to_predictions", "file"}, option{"predicted_ap", "file"},
-                            option{"ap", "monthly_f107"}}) {
-      if (auto given = m.find(o.name); given && name != o.form) {
-        given->fail("value '" + given->written() + "' is given with " + name, std::string(o.name) + " only with " +
-                                                                                 std::string(o.form));
+    for (const option& o : {option{"fallback_to_predictions", source::file}, option{"predicted_ap", source::file},
+                            option{"ap", source::monthly_table}}) {
+      if (auto given = m.find(o.name); given && kind != o.form) {
+        given->fail("value '" + given->written() + "' is given with " + name,
+                    std::string(o.name) + " only with " + std::string(space_weather_source_names.to_string(o.form)));
       }
     }
     const std::string key = v.key();
-    if (name == "jb2008") {
+    if (kind == source::jb2008) {
       read_jb2008_space_weather(*form);
       return;
     }
-    if (name == "file") {
+    if (kind == source::file) {
       w.kind = source::file;
-      const std::string text = form->as_nonempty_text("default or the path of a space-weather file");
-      w.file = text == "default" ? text : case_relative(text);
+      w.file = data_file(form->as_nonempty_text("default or the path of a space-weather file"));
       if (auto f = m.find("fallback_to_predictions")) {
         w.fallback_to_predictions = f->as_bool();
       } else {
@@ -977,7 +983,7 @@ class case_reader {
       }
       return;
     }
-    if (name == "constant") {
+    if (kind == source::constant) {
       w.kind = source::constant;
       const yaml_map c = form->as_map({"f107", "f107a", "ap"}, "a map {f107: 150, f107a: 150, ap: 15}");
       const space_weather_settings defaults;
@@ -1027,11 +1033,11 @@ class case_reader {
   /// environment.space_weather.jb2008: default | {solfsmy, dtcfile} | {constant: {JB2008 indices}}.
   void read_jb2008_space_weather(const yaml_value& v) {
     space_weather_settings& w = m_out.environment.space_weather;
-    const std::string& model = m_out.environment.atmosphere.model;
+    const atmosphere_kind model = m_out.environment.atmosphere.model;
     const std::string expected(jb2008_space_weather_expected);
-    if (model != rules::jb2008_model) {
-      v.fail("value '" + v.written() + "' is given for atmosphere " + model, "space_weather: {jb2008: ...} only with "
-             "atmosphere: jb2008");
+    if (model != atmosphere_kind::jb2008) {
+      v.fail("value '" + v.written() + "' is given for atmosphere " + std::string(to_string(model)),
+             "space_weather: {jb2008: ...} only with atmosphere: jb2008");
     }
     if (m_space_weather_analysis) {
       v.fail("value '" + v.written() + "' is given with an analysis that reads F10.7 and Ap from space_weather (" +
@@ -1043,7 +1049,7 @@ class case_reader {
     const std::string key = v.key();
     if (!v.node().IsMap()) {
       const std::string text = v.as_nonempty_text(expected);
-      if (text != "default") v.fail("value '" + text + "' is not default", expected);
+      if (!is_shipped_file(text)) v.fail("value '" + text + "' is not default", expected);
       return;
     }
     const yaml_map m = v.as_map({"solfsmy", "dtcfile", "constant"}, expected);
@@ -1064,10 +1070,9 @@ class case_reader {
     for (const file& f : {file{"solfsmy", "SOLFSMY.TXT", &space_weather_settings::jb2008_solfsmy},
                           file{"dtcfile", "DTCFILE.TXT", &space_weather_settings::jb2008_dtcfile}}) {
       if (auto given = m.find(f.name)) {
-        const std::string text = given->as_nonempty_text("default or the path of a " + std::string(f.shipped) + " file");
-        w.*f.path = text == "default" ? text : case_relative(text);
+        w.*f.path = data_file(given->as_nonempty_text("default or the path of a " + std::string(f.shipped) + " file"));
       } else {
-        w.*f.path = "default";
+        w.*f.path = shipped_file_word;
         note_default(key + "." + std::string(f.name), "default (data/space_weather/" + std::string(f.shipped) + ")");
       }
     }

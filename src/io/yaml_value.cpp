@@ -100,11 +100,11 @@ std::string yaml_value::as_nonempty_text(std::string_view expected) const {
   return s;
 }
 
-bool yaml_value::as_bool() const {
-  const std::string s = as_text("true or false");
+bool yaml_value::as_bool(std::string_view expected) const {
+  const std::string s = as_text(expected);
   if (s == "true" || s == "True" || s == "TRUE") return true;
   if (s == "false" || s == "False" || s == "FALSE") return false;
-  fail("value '" + s + "' is not a boolean", "true or false");
+  fail("value '" + s + "' is not a boolean", expected);
 }
 
 double yaml_value::as_quantity(dimension dim, std::string_view default_unit,

@@ -51,8 +51,9 @@ class yaml_value {
   std::string as_text(std::string_view expected) const;
   /// A non-empty scalar as text.
   std::string as_nonempty_text(std::string_view expected) const;
-  /// true or false (also True, TRUE, False, FALSE; the YAML 1.2 core schema).
-  bool as_bool() const;
+  /// true or false (also True, TRUE, False, FALSE; the YAML 1.2 core schema); `expected` for
+  /// the message of anything else.
+  bool as_bool(std::string_view expected = "true or false") const;
   /// A quantity of dimension `dim` in SI units (plain numbers in `default_unit`), checked
   /// against `range`.
   double as_quantity(dimension dim, std::string_view default_unit, const case_rules::value_range& range) const;

@@ -65,6 +65,9 @@ def us1976(altitude) -> Dict[str, np.ndarray]:
     return _shaped(_impl._us1976(h), shape)
 
 
+_PARAMETERS = ("rho0", "h0", "scale_height", "harris_priester_exponent")  # the models' own parameters
+
+
 def density(model: str, epoch, seconds, altitude, latitude, longitude, *,
             space_weather: Optional[SpaceWeather] = None, **parameters) -> np.ndarray:
     """Density [kg/m^3] of any model by name (``model_names``), built by the same factory as a
@@ -77,7 +80,7 @@ def density(model: str, epoch, seconds, altitude, latitude, longitude, *,
     settings = AtmosphereSettings()
     settings.model = model
     for key, value in parameters.items():
-        if not hasattr(settings, key) or key == "model":
+        if key not in _PARAMETERS:
             raise ValueError(f"density: unknown parameter '{key}': expected rho0, h0, scale_height or "
                              "harris_priester_exponent")
         setattr(settings, key, float(value))

@@ -73,5 +73,6 @@ def us1976(altitude) -> dict[str, np.ndarray]:
         [kg/kmol] and the number densities ``n2``, ``o``, ``o2``, ``ar``, ``he``, ``h`` [m^-3] (NaN
         below 86 km, ``h`` NaN below 150 km, as the standard). DomainError outside 0..1000 km.
     """
+_PARAMETERS: tuple = ('rho0', 'h0', 'scale_height', 'harris_priester_exponent')
 _SCALARS: tuple = (int, float, numpy.floating, numpy.integer)
 model_names: list = ['exponential', 'simple_exponential', 'us1976', 'harris_priester', 'nrlmsise00', 'jb2008']

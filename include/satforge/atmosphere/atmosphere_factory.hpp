@@ -9,7 +9,7 @@
 /// a mutable cache such as Harris-Priester get one copy per force model), and
 /// `make_atmosphere` returns the erased shared_atmosphere.
 ///
-/// A new model plugs in with its name in atmosphere_model_names (atmosphere_settings.hpp), one
+/// A new model plugs in with its value and name in atmosphere_kind (atmosphere_settings.hpp), one
 /// branch in with_atmosphere and, if it reads indices, a line in atmosphere_uses_space_weather.
 #include <memory>
 #include <string>
@@ -30,7 +30,7 @@ namespace satforge {
 /// Whether the named model reads the CSSI space-weather indices (F10.7, Ap; only then is the
 /// provider built): nrlmsise00. jb2008 reads its own (space_weather_settings::source::jb2008,
 /// make_jb2008_atmosphere).
-bool atmosphere_uses_space_weather(const std::string& model);
+bool atmosphere_uses_space_weather(atmosphere_kind model);
 
 /// The provider of `settings`: the file (the shipped SW-All.csv for "default") with its
 /// fallback options, constant indices, or the monthly table. Throws invalid_input naming the
@@ -68,7 +68,7 @@ std::string jb2008_inputs_text(const space_weather_settings& settings);
 std::string atmosphere_text(const char* pattern, double a, double b = 0.0, double c = 0.0);
 /// The NRLMSISE-00 model of data_directory()/nrlmsise00, loaded once per folder and shared.
 std::shared_ptr<const nrlmsise00> shipped_nrlmsise00();
-[[noreturn]] void unknown_atmosphere(const std::string& model);
+[[noreturn]] void unknown_atmosphere(atmosphere_kind model);
 }  // namespace detail
 
 /// Calls `f(model, description)` with the concrete model of `settings` (by value) and a one-line
@@ -80,32 +80,31 @@ template <class F>
 decltype(auto) with_atmosphere(const atmosphere_settings& settings, const space_weather_settings& space_weather,
                                F&& f, std::shared_ptr<const space_weather_provider> provider = nullptr) {
   using detail::atmosphere_text;
-  const std::string& m = settings.model;
-  if (m == "exponential") return f(vallado_exponential_atmosphere{}, std::string("exponential atmosphere (Vallado Table 8-4)"));
-  if (m == "us1976") return f(us_standard_atmosphere_1976(), std::string("US Standard Atmosphere 1976"));
-  if (m == "simple_exponential") {
-    return f(simple_exponential_atmosphere(settings.rho0, settings.h0, settings.scale_height),
-             atmosphere_text("rho = %g kg/m^3 exp(-(h - %g m) / %g m)", settings.rho0, settings.h0, settings.scale_height));
+  switch (settings.model) {
+    case atmosphere_kind::exponential:
+      return f(vallado_exponential_atmosphere{}, std::string("exponential atmosphere (Vallado Table 8-4)"));
+    case atmosphere_kind::us1976: return f(us_standard_atmosphere_1976(), std::string("US Standard Atmosphere 1976"));
+    case atmosphere_kind::simple_exponential:
+      return f(simple_exponential_atmosphere(settings.rho0, settings.h0, settings.scale_height),
+               atmosphere_text("rho = %g kg/m^3 exp(-(h - %g m) / %g m)", settings.rho0, settings.h0, settings.scale_height));
+    case atmosphere_kind::harris_priester:
+      return f(harris_priester_atmosphere(settings.harris_priester_exponent),
+               atmosphere_text("Harris-Priester atmosphere (Montenbruck & Gill Table 3.8, mean solar activity), n = %g",
+                               settings.harris_priester_exponent));
+    case atmosphere_kind::nrlmsise00: {
+      // From a file the 7-element 3-hourly Ap history; constant or monthly indices: the daily Ap.
+      const bool history = space_weather.kind == space_weather_settings::source::file;
+      if (!provider) provider = make_space_weather(space_weather);
+      return f(nrlmsise00_atmosphere(detail::shipped_nrlmsise00(), std::move(provider), history),
+               "NRLMSISE-00 atmosphere (GTD7D density), " + describe_space_weather(space_weather) +
+                   (history ? ", 3-hourly Ap history" : ", daily Ap"));
+    }
+    case atmosphere_kind::jb2008:
+      // JB2008 reads its own indices (SOLFSMY.TXT and DTCFILE.TXT, or constant), not the CSSI source.
+      return f(make_jb2008_atmosphere(space_weather),
+               "JB2008 atmosphere (Bowman et al. 2008), " + detail::jb2008_inputs_text(space_weather));
   }
-  if (m == "harris_priester") {
-    return f(harris_priester_atmosphere(settings.harris_priester_exponent),
-             atmosphere_text("Harris-Priester atmosphere (Montenbruck & Gill Table 3.8, mean solar activity), n = %g",
-                             settings.harris_priester_exponent));
-  }
-  if (m == "nrlmsise00") {
-    // From a file the 7-element 3-hourly Ap history; constant or monthly indices: the daily Ap.
-    const bool history = space_weather.kind == space_weather_settings::source::file;
-    if (!provider) provider = make_space_weather(space_weather);
-    return f(nrlmsise00_atmosphere(detail::shipped_nrlmsise00(), std::move(provider), history),
-             "NRLMSISE-00 atmosphere (GTD7D density), " + describe_space_weather(space_weather) +
-                 (history ? ", 3-hourly Ap history" : ", daily Ap"));
-  }
-  if (m == "jb2008") {
-    // JB2008 reads its own indices (SOLFSMY.TXT and DTCFILE.TXT, or constant), not the CSSI source.
-    return f(make_jb2008_atmosphere(space_weather),
-             "JB2008 atmosphere (Bowman et al. 2008), " + detail::jb2008_inputs_text(space_weather));
-  }
-  detail::unknown_atmosphere(m);
+  detail::unknown_atmosphere(settings.model);
 }
 
 /// The erased model of `settings` (with_atmosphere wrapped in shared_atmosphere::of); `provider`

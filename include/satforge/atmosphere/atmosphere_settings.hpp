@@ -10,13 +10,39 @@
 #include <string_view>
 
 #include "satforge/atmosphere/jb2008_indices.hpp"
+#include "satforge/core/name_table.hpp"
 
 namespace satforge {
 
-/// Every atmosphere name the factory builds (atmosphere_settings::model; with_atmosphere in
-/// atmosphere_factory.hpp has one branch per name).
-inline constexpr std::array<std::string_view, 6> atmosphere_model_names{"exponential", "simple_exponential", "us1976",
-                                                                         "harris_priester", "nrlmsise00", "jb2008"};
+/// Every atmosphere the factory builds (atmosphere_settings::model; with_atmosphere in
+/// atmosphere_factory.hpp has one branch per model).
+enum class atmosphere_kind {
+  exponential,         ///< Vallado Table 8-4
+  simple_exponential,  ///< rho0, h0, scale_height
+  us1976,              ///< US Standard Atmosphere 1976
+  harris_priester,     ///< Montenbruck & Gill Table 3.8
+  nrlmsise00,          ///< NRLMSISE-00 with the CSSI space weather
+  jb2008,              ///< JB2008 with its own indices
+};
+
+/// The one name table of atmosphere_kind (environment.atmosphere, Python's model names).
+inline constexpr name_table<atmosphere_kind, 6> atmosphere_kind_names{
+    {{{atmosphere_kind::exponential, "exponential"},
+      {atmosphere_kind::simple_exponential, "simple_exponential"},
+      {atmosphere_kind::us1976, "us1976"},
+      {atmosphere_kind::harris_priester, "harris_priester"},
+      {atmosphere_kind::nrlmsise00, "nrlmsise00"},
+      {atmosphere_kind::jb2008, "jb2008"}}},
+    "a known atmosphere"};
+
+/// "exponential", "simple_exponential", "us1976", "harris_priester", "nrlmsise00" or "jb2008".
+inline std::string_view to_string(atmosphere_kind kind) { return atmosphere_kind_names.to_string(kind); }
+
+/// The word that names a shipped data file in place of a path (space_weather_settings::file,
+/// jb2008_solfsmy, jb2008_dtcfile).
+inline constexpr std::string_view shipped_file_word = "default";
+/// Whether `path` is shipped_file_word: the shipped file.
+inline bool is_shipped_file(std::string_view path) { return path == shipped_file_word; }
 
 /// Where the daily solar and geomagnetic indices come from (space_weather.hpp).
 struct space_weather_settings {
@@ -60,14 +86,23 @@ struct space_weather_settings {
   std::optional<jb2008_indices> jb2008_constant;
 };
 
+/// The one name table of the space-weather sources, as a case's environment.space_weather map
+/// names them ({file: ...}, {constant: ...}, {monthly_f107: ...}, {jb2008: ...}).
+inline constexpr name_table<space_weather_settings::source, 4> space_weather_source_names{
+    {{{space_weather_settings::source::file, "file"},
+      {space_weather_settings::source::constant, "constant"},
+      {space_weather_settings::source::monthly_table, "monthly_f107"},
+      {space_weather_settings::source::jb2008, "jb2008"}}},
+    "a space-weather source"};
+
 /// Which atmosphere model and its own parameters.
 struct atmosphere_settings {
-  /// One of atmosphere_model_names (atmosphere_factory.hpp): "exponential" (Vallado Table 8-4),
-  /// "simple_exponential" (rho0, h0, scale_height), "us1976", "harris_priester" (Montenbruck &
-  /// Gill Table 3.8, exponent below), "nrlmsise00" (GTD7D density, indices from the space
-  /// weather source) or "jb2008" (JB2008, indices from the shipped SOLFSMY.TXT and DTCFILE.TXT, or from
+  /// The model (atmosphere_factory.hpp): exponential (Vallado Table 8-4), simple_exponential
+  /// (rho0, h0, scale_height), us1976, harris_priester (Montenbruck & Gill Table 3.8, exponent
+  /// below), nrlmsise00 (GTD7D density, indices from the space weather source) or jb2008 (JB2008,
+  /// indices from the shipped SOLFSMY.TXT and DTCFILE.TXT, or from
   /// space_weather_settings::source::jb2008: other files or constant indices).
-  std::string model = "exponential";
+  atmosphere_kind model = atmosphere_kind::exponential;
   double rho0 = 0.0;          ///< [kg/m^3] (simple_exponential)
   double h0 = 0.0;            ///< [m] (simple_exponential)
   double scale_height = 0.0;  ///< [m] (simple_exponential)

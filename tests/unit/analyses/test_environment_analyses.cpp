@@ -26,7 +26,7 @@ case_settings environment_case() {
   c.orbit.altitude = 500e3;
   c.orbit.inclination = 51.6 * deg;
   c.propagation.duration = 86400.0;
-  c.environment.atmosphere.model = "nrlmsise00";
+  c.environment.atmosphere.model = atmosphere_kind::nrlmsise00;
   c.environment.space_weather.kind = space_weather_settings::source::constant;
   c.environment.space_weather.f107 = 100.0;
   c.environment.space_weather.f107a = 100.0;

@@ -28,7 +28,7 @@ int mjd_of(int year, int month, int day) { return utc_day_mjd(epoch::from_calend
 
 atmosphere_settings air(const std::string& model) {
   atmosphere_settings a;
-  a.model = model;
+  a.model = atmosphere_kind_names.parse(model);
   return a;
 }
 
@@ -155,10 +155,10 @@ TEST_CASE("atmosphere settings -> model: each name, the same density as the mode
   CHECK(make_atmosphere(air("nrlmsise00")).density(t, r) == direct);
   CHECK(make_atmosphere(air("nrlmsise00")).name() == "NRLMSISE-00 (space-weather indices, 3-hourly Ap history)");
   CHECK_THAT(error_of([&] { make_atmosphere(air("jacchia71")); }),
-             Contains("atmosphere: value 'jacchia71' is unknown: expected exponential, simple_exponential, us1976, "
-                      "harris_priester"));
-  CHECK(atmosphere_uses_space_weather("nrlmsise00"));
-  CHECK_FALSE(atmosphere_uses_space_weather("harris_priester"));
+             Contains("value 'jacchia71' is not a known atmosphere: expected one of exponential, simple_exponential, "
+                      "us1976, harris_priester"));
+  CHECK(atmosphere_uses_space_weather(atmosphere_kind::nrlmsise00));
+  CHECK_FALSE(atmosphere_uses_space_weather(atmosphere_kind::harris_priester));
 }
 
 TEST_CASE("jb2008: the indices of space_weather_settings::source::jb2008", "[atmosphere][factory][jb2008]") {

@@ -68,7 +68,7 @@ force_settings drag_on() {
 
 atmosphere_settings air(const std::string& model) {
   atmosphere_settings a;
-  a.model = model;
+  a.model = atmosphere_kind_names.parse(model);
   return a;
 }
 

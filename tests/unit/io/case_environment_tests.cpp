@@ -38,10 +38,10 @@ using source = space_weather_settings::source;
 
 TEST_CASE("environment: atmosphere names and parameters", "[io][case][environment]") {
   case_settings s = load_case_text(drag_case(""), "x.yaml");
-  CHECK(s.environment.atmosphere.model == "exponential");
+  CHECK(s.environment.atmosphere.model == atmosphere_kind::exponential);
   CHECK(has(s.defaults_applied, "environment.atmosphere = exponential (default)"));
   s = load_case_text(drag_case("environment: {atmosphere: harris_priester, harris_priester_exponent: 6}\n"), "x.yaml");
-  CHECK(s.environment.atmosphere.model == "harris_priester");
+  CHECK(s.environment.atmosphere.model == atmosphere_kind::harris_priester);
   CHECK(s.environment.atmosphere.harris_priester_exponent == 6.0);
   CHECK(s.environment.where.line == 7);
   s = load_case_text(drag_case("environment: {atmosphere: harris_priester}\n"), "x.yaml");
@@ -290,7 +290,7 @@ TEST_CASE("environment: JB2008 settings built in code are validated", "[io][vali
   with_debris.environment.space_weather = s.environment.space_weather;
   CHECK_THROWS_WITH(with_debris.validate(), Contains("environment.space_weather.jb2008: value {...} is given with "
                                                      "analyses[1] debris, which reads F10.7 and Ap"));
-  s.environment.atmosphere.model = "nrlmsise00";
+  s.environment.atmosphere.model = atmosphere_kind::nrlmsise00;
   CHECK_THROWS_WITH(s.validate(), "x.yaml:7:27: environment.space_weather.jb2008: value {...} is given for atmosphere "
                                   "nrlmsise00: expected space_weather: {jb2008: ...} only with atmosphere: jb2008");
 }

@@ -335,7 +335,7 @@ TEST_CASE("case loader: a complete numerical case in SI", "[io][case][numerical]
   CHECK(f.gravity.order == 8);
   CHECK(f.drag.enabled);
   const atmosphere_settings& air = s.environment.atmosphere;
-  CHECK(air.model == "simple_exponential");
+  CHECK(air.model == atmosphere_kind::simple_exponential);
   CHECK(air.rho0 == 3.614e-13);
   CHECK(air.h0 == 700e3);
   CHECK(air.scale_height == Approx(88667.0).epsilon(1e-15));  // plain number: km
@@ -353,7 +353,7 @@ TEST_CASE("case loader: a complete numerical case in SI", "[io][case][numerical]
 TEST_CASE("case loader: numerical defaults, drag: true and srp: {shadow: cylindrical}", "[io][case][numerical]") {
   const case_settings s = load_case_text(numerical_case("forces: {drag: true, srp: {shadow: cylindrical}}\n"), "x.yaml");
   CHECK(s.forces.drag.enabled);
-  CHECK(s.environment.atmosphere.model == "exponential");
+  CHECK(s.environment.atmosphere.model == atmosphere_kind::exponential);
   CHECK(s.forces.srp.enabled);
   CHECK(s.forces.srp.shadow == "cylindrical");
   CHECK_FALSE(s.forces.srp.moon_shadow);
@@ -581,7 +581,7 @@ forces: {drag: true}
       head + "environment: {atmosphere: nrlmsise00, space_weather: {constant: {f107: 80, f107a: 85, ap: 15}}}\n"
              "analyses: [propagate]\n",
       "msis.yaml");
-  CHECK(msis.environment.atmosphere.model == "nrlmsise00");
+  CHECK(msis.environment.atmosphere.model == atmosphere_kind::nrlmsise00);
   CHECK(msis.environment.space_weather.f107 == 80.0);
   CHECK(msis.environment.space_weather.f107a == 85.0);
   CHECK(msis.environment.space_weather.ap == 15.0);

@@ -169,7 +169,7 @@ TEST_CASE("validate: a valid numerical case passes", "[io][validate][numerical]"
   CHECK_NOTHROW(s.validate());
   s.forces.gravity = {"jgm3", 70, 70};
   s.forces.drag.enabled = true;
-  s.environment.atmosphere.model = "simple_exponential";
+  s.environment.atmosphere.model = atmosphere_kind::simple_exponential;
   s.environment.atmosphere.rho0 = 3.614e-13;
   s.environment.atmosphere.h0 = 700e3;
   s.environment.atmosphere.scale_height = 88667.0;
@@ -203,7 +203,7 @@ TEST_CASE("validate: numerical values out of range", "[io][validate][numerical]"
   CHECK_THAT(error_of(s), Contains("propagation.position_tolerance: value -1e-05 m is out of range"));
   s = numerical_case();
   s.forces.drag.enabled = true;
-  s.environment.atmosphere.model = "simple_exponential";  // rho0 left out
+  s.environment.atmosphere.model = atmosphere_kind::simple_exponential;  // rho0 left out
   s.environment.atmosphere.h0 = 700e3;
   s.environment.atmosphere.scale_height = 88667.0;
   CHECK(error_of(s) == "<input>: environment.rho0: value 0 kg/m^3 is out of range: expected a density > 0, e.g. "
@@ -229,9 +229,9 @@ TEST_CASE("validate: force names and gravity degree and order", "[io][validate][
   s.forces.gravity = {"zonal", 4, 1};
   CHECK_THAT(error_of(s), Contains("forces.gravity.order: value 1 is out of range: expected 0 for model zonal"));
   s = numerical_case();
-  s.environment.atmosphere.model = "jacchia71";
-  CHECK_THAT(error_of(s), Contains("environment.atmosphere: value 'jacchia71' is not a known atmosphere: expected "
-                                   "exponential, simple_exponential, us1976, harris_priester"));
+  CHECK_THROWS_WITH(atmosphere_kind_names.parse("jacchia71", "environment.atmosphere"),
+                    Contains("environment.atmosphere: value 'jacchia71' is not a known atmosphere: expected one of "
+                             "exponential, simple_exponential, us1976, harris_priester"));
   s = numerical_case();
   s.forces.srp.shadow = "penumbra";
   CHECK_THAT(error_of(s), Contains("forces.srp.shadow: value 'penumbra' is not a known shadow model"));

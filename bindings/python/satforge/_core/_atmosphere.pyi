@@ -65,7 +65,6 @@ class AtmosphereSettings:
     """
     An atmosphere model and its parameters (a case's environment).
     """
-    model: str
     def __init__(self) -> None:
         ...
     @property
@@ -79,6 +78,14 @@ class AtmosphereSettings:
         ...
     @harris_priester_exponent.setter
     def harris_priester_exponent(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def model(self) -> str:
+        """
+        The model's name, one of model_names.
+        """
+    @model.setter
+    def model(self, arg1: str) -> None:
         ...
     @property
     def rho0(self) -> float:
