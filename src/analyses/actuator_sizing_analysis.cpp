@@ -103,14 +103,16 @@ report_section analysis_entry<actuator_sizing_settings>::run(const actuator_sizi
   table.rows.push_back({std::string("time to saturation"), std::string("-"), wheel.time_to_saturation / 3600.0,
                         std::string("-"), std::string("h")});
 
+  // The model's B_min first, then a given one.
   std::vector<std::pair<std::string, double>> fields{{"model", t.field_min}};
   if (analysis.field_min > 0.0) fields.emplace_back("given", analysis.field_min);
   double unloading_dipole_model = 0.0;
-  for (const auto& [label, b] : fields) {
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    const auto& [label, b] = fields[k];
     const unloading_sizing u = size_momentum_unloading(analysis.wheel_momentum, unloading_time, wheel_torque, b,
                                                        analysis.dipole_margin);
     const double torquer = magnetorquer_dipole(torquer_torque, b, analysis.dipole_margin);
-    if (label == "model") unloading_dipole_model = u.dipole;
+    if (k == 0) unloading_dipole_model = u.dipole;
     const std::string note = "B_min " + g4(b) + " T (" + label + ")";
     section.scalars.push_back({"unloading torque", u.unloading_torque, "N m", "capacity / unloading time (eq. 19)",
                                "unloading_torque_" + label});

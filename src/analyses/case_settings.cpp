@@ -24,15 +24,7 @@ using settings_checks::fail;
 using settings_checks::quoted;
 using settings_checks::require_positive;
 
-const char* form_name(orbit_settings::form kind) {
-  switch (kind) {
-    case orbit_settings::form::keplerian: return "keplerian";
-    case orbit_settings::form::circular: return "circular";
-    case orbit_settings::form::cartesian: return "cartesian";
-    case orbit_settings::form::tle: return "tle";
-  }
-  return "?";
-}
+std::string form_name(orbit_settings::form kind) { return std::string(orbit_form_names.to_string(kind)); }
 
 void validate_keplerian(const orbit_settings& o, const std::string& key) {
   const input_location& at = o.where;
@@ -280,7 +272,7 @@ void validate_propagator_fit(const case_settings& c) {
   }
   if (p.propagator == propagator_kind::sgp4 && c.orbit.kind != orbit_settings::form::tle) {
     fail(p.where, "propagation.propagator", "'sgp4'",
-         "needs mean elements, but the orbit is given as orbit." + std::string(form_name(c.orbit.kind)),
+         "needs mean elements, but the orbit is given as orbit." + form_name(c.orbit.kind),
          "orbit.tle (two lines, or file and catalog_number) for propagator: sgp4");
   }
   if (p.propagator == propagator_kind::j2_secular) {

@@ -290,7 +290,7 @@ report_section analysis_entry<disturbance_torques_settings>::run(const disturban
       }
       section.scalars.push_back({std::string(name) + " max |T|", st.max_magnitude, "N m", "over every sample",
                                  derive_report_id(name) + "_max_magnitude"});
-      if (std::string(name) == "total") result.total = st;
+      if (values == &h.total) result.total = st;
     }
     section.tables.push_back(std::move(summary));
     report_table series;

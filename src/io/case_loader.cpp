@@ -92,15 +92,18 @@ class case_reader {
     // propagator (its cannonball keys still only with numerical; read_spacecraft checks them).
     m_torques = lists_analysis_where(top.find("analyses"), &analysis_info::uses_spacecraft_model);
     m_space_weather_analysis = lists_analysis_where(top.find("analyses"), &analysis_info::reads_f107_ap);
-    for (std::string_view section : {"spacecraft", "forces"}) {
-      if (section == "spacecraft" && m_torques) continue;
-      if (auto given = top.find(section); given && !numerical) {
-        given->fail(std::string(section == "forces" ? "forces are" : "spacecraft properties are") +
-                        " used only by propagator: numerical, but " + propagator_text(),
-                    "propagation.propagator: numerical (or no " + std::string(section) + " section)" +
-                        std::string(section == "spacecraft" ? ", or an analysis that uses it: disturbance_torques or "
-                                                              "actuator_sizing"
-                                                            : ""));
+    struct numerical_section {
+      std::string_view name, what, or_else;
+      bool used_otherwise;  ///< another use allows the section with any propagator
+    };
+    for (const numerical_section& s :
+         {numerical_section{"spacecraft", "spacecraft properties are",
+                            ", or an analysis that uses it: disturbance_torques or actuator_sizing", m_torques},
+          numerical_section{"forces", "forces are", "", false}}) {
+      if (auto given = top.find(s.name); given && !numerical && !s.used_otherwise) {
+        given->fail(std::string(s.what) + " used only by propagator: numerical, but " + propagator_text(),
+                    "propagation.propagator: numerical (or no " + std::string(s.name) + " section)" +
+                        std::string(s.or_else));
       }
     }
     m_notes = numerical || m_torques;
@@ -223,23 +226,27 @@ class case_reader {
     const std::string expected = "exactly one of keplerian, circular, cartesian or tle (and optionally gm)";
     const yaml_map orbit = v.as_map({"keplerian", "circular", "cartesian", "tle", "gm"}, "a map with " + expected);
     std::optional<yaml_value> form;
+    orbit_settings::form kind = orbit_settings::form::keplerian;
     for (std::size_t i = 0; i < orbit.entries().size(); ++i) {
-      if (orbit.name(i) == "gm") continue;
+      const std::optional<orbit_settings::form> k = orbit_form_names.find(orbit.name(i));
+      if (!k) continue;  // gm
       const yaml_value& entry = orbit.entries()[i];
       if (form) {
         entry.fail("a second orbit form (" + form->key() + " is given at " + form->position() + ")", expected);
       }
       form = entry;
+      kind = *k;
     }
     if (!form) v.fail("no orbit form is given", expected);
 
     orbit_settings& o = m_out.orbit;
     o.where = form->location();
-    const std::string& name = form->key();
-    if (name == "orbit.keplerian") read_keplerian(*form);
-    if (name == "orbit.circular") read_circular(*form);
-    if (name == "orbit.cartesian") read_cartesian(*form);
-    if (name == "orbit.tle") read_tle(*form);
+    switch (kind) {
+      case orbit_settings::form::keplerian: read_keplerian(*form); break;
+      case orbit_settings::form::circular: read_circular(*form); break;
+      case orbit_settings::form::cartesian: read_cartesian(*form); break;
+      case orbit_settings::form::tle: read_tle(*form); break;
+    }
     o.gm = optional_quantity(orbit, "orbit", "gm", dimension::gravitational_parameter, gm_unit, rules::gm,
                              orbit_settings{}.gm);
   }

@@ -66,6 +66,14 @@ struct orbit_settings {
   input_location where;             ///< where the orbit was given (for run-time errors)
 };
 
+/// The one name table of the orbit forms, as the keys of a case's `orbit:` map.
+inline constexpr name_table<orbit_settings::form, 4> orbit_form_names{
+    {{{orbit_settings::form::keplerian, "keplerian"},
+      {orbit_settings::form::circular, "circular"},
+      {orbit_settings::form::cartesian, "cartesian"},
+      {orbit_settings::form::tle, "tle"}}},
+    "an orbit form"};
+
 /// How the orbit is propagated and on which output grid.
 struct propagation_settings {
   /// kepler: universal-variable two-body (analytic); numerical: CVODE with the case's forces;

@@ -113,7 +113,7 @@ TEST_CASE("Harris-Priester drag takes the Sun of the propagation's environment",
   f.gravity.model = "point_mass";
   f.drag.enabled = true;
   atmosphere_settings air;
-  air.model = "harris_priester";
+  air.model = atmosphere_kind::harris_priester;
   spacecraft_settings sc;
   const built_force_model model = make_force_model(f, sc, air);
   CHECK((model.forces.requirements() & needs_sun) != 0u);  // the drag term asks for the Sun
