@@ -1,5 +1,5 @@
 """Disturbance torques and actuator sizing from Python, against the IAC 2004 microsatellite paper
-(/work/shared/papers/microsat-leo-meo-iac2004.txt, sec. D; equations at each check) and closed
+("Microsatellite in LEO to MEO orbits: mission analysis and control stability", IAC-04-IAF-W.P.03, sec. D; equations at each check) and closed
 forms."""
 import math
 

@@ -1,5 +1,5 @@
 # Mass model of the 55 kg LEO/MEO microsatellite of the IAC 2004 paper
-# (/work/shared/papers/microsat-leo-meo-iac2004.txt): sec. A.1 (case 46.8 x 46.8 x 68.0 cm, 55 kg),
+# ("Microsatellite in LEO to MEO orbits: mission analysis and control stability", IAC-04-IAF-W.P.03): sec. A.1 (case 46.8 x 46.8 x 68.0 cm, 55 kg),
 # sec. A.2 (component masses; structure 28.32 kg), sec. A.4 (components as uniform boxes, structure
 # spread over the case, centre of mass (22.04, 24.66, 33.14) cm in the frame of Fig. 2).
 #

@@ -1,5 +1,5 @@
 // Actuator sizing against the IAC 2004 microsatellite paper
-// (/work/shared/papers/microsat-leo-meo-iac2004.txt, sec. D.5: eqs. 15, 18-20, Table 4) and the
+// ("Microsatellite in LEO to MEO orbits: mission analysis and control stability", IAC-04-IAF-W.P.03, sec. D.5: eqs. 15, 18-20, Table 4) and the
 // closed form of the detumbling estimate.
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // The disturbance_torques and actuator_sizing analyses on the shipped cases: the acceptance
 // figures of issue 5 from cases/microsat-leo-meo.yaml against the IAC 2004 microsatellite paper
-// (/work/shared/papers/microsat-leo-meo-iac2004.txt; equation numbers at each check), and the
+// ("Microsatellite in LEO to MEO orbits: mission analysis and control stability", IAC-04-IAF-W.P.03; equation numbers at each check), and the
 // HAUSAT-1 case (cases/hausat1.yaml) beside its Table IV.
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // The worst-case (hand) torque budget against the IAC 2004 microsatellite paper
-// (/work/shared/papers/microsat-leo-meo-iac2004.txt, sec. C.1 eq. 5, D.1 eqs. 8-10, D.2 eqs.
+// ("Microsatellite in LEO to MEO orbits: mission analysis and control stability", IAC-04-IAF-W.P.03, sec. C.1 eq. 5, D.1 eqs. 8-10, D.2 eqs.
 // 11-13 and their footnotes) and closed forms.
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// The 55 kg microsatellite of the IAC 2004 paper (/work/shared/papers/microsat-leo-meo-iac2004.txt):
+// The 55 kg microsatellite of the IAC 2004 paper ("Microsatellite in LEO to MEO orbits: mission analysis and control stability", IAC-04-IAF-W.P.03):
 // case 46.8 x 46.8 x 68.0 cm (sec. A.1), component masses and a 28.32 kg structure (sec. A.2), the
 // centre of mass (22.04, 24.66, 33.14) cm from a corner of the case (sec. A.4, frame of Fig. 2).
 // The component layout is tests/data/spacecraft/microsat_components.yaml: ILLUSTRATIVE sizes and

@@ -1,7 +1,7 @@
 // Unit tests of spacecraft/surface_properties.hpp, panel.hpp, box_panels.hpp and
 // projected_area.hpp. Expected values are geometry (face areas, normals and centres of a box;
 // projections A |cos|), and the centres of pressure printed in the IAC 2004 microsatellite paper
-// (/work/shared/papers/microsat-leo-meo-iac2004.txt, footnotes to sec. D.1 and D.2).
+// ("Microsatellite in LEO to MEO orbits: mission analysis and control stability", IAC-04-IAF-W.P.03, footnotes to sec. D.1 and D.2).
 #include <catch2/catch.hpp>
 
 #include <cmath>
