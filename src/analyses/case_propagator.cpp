@@ -17,9 +17,6 @@
 namespace satforge {
 namespace {
 
-/// EOP values at t (zero without a table).
-eop_values eop_at(const eop_table& eop, const epoch& t) { return eop.empty() ? eop_values{} : eop.at(t); }
-
 /// Evaluations of an analytic model at each time, ending at the first it cannot evaluate.
 propagated_samples evaluate_each(const case_propagator& p, const std::vector<double>& times) {
   propagated_samples out;
@@ -120,7 +117,7 @@ class sgp4_case_propagator final : public case_propagator {
   bool analytic() const override { return true; }
   std::optional<cartesian_state> state_at(double t, std::string* why) const override {
     const epoch at = m_start + t;
-    const sgp4_frame_state s = m_sgp4.state_at(at, frame_id::gcrf, eop_at(m_eop, at));
+    const sgp4_frame_state s = m_sgp4.state_at(at, frame_id::gcrf, m_eop.at_or_zero(at));
     if (s.status == sgp4_status::ok) return s.state;
     if (why != nullptr) {
       *why = "SGP4 stopped at " + at.to_iso8601(time_scale::utc, 3) + " (t = " + std::to_string(t) +

@@ -17,7 +17,7 @@ report_table event_table(const std::vector<orbit_event_occurrence>& events, cons
                    {"speed", "km/s"},  {"mass", "kg"}};
   for (const orbit_event_occurrence& e : events) {
     const cartesian_state s_itrf = transform(e.state_gcrf, frame_id::gcrf, frame_id::itrf, e.at,
-                                             eop.empty() ? eop_values{} : eop.at(e.at));
+                                             eop.at_or_zero(e.at));
     const geodetic_coordinates g = itrf_to_geodetic(s_itrf.r);
     table.rows.push_back({e.t, e.at.to_iso8601(time_scale::utc, 3), e.name,
                           std::string(e.increasing ? "increasing" : "decreasing"), g.height / km, g.latitude / deg,

@@ -18,9 +18,6 @@ namespace {
 
 constexpr double km = 1e3;
 
-/// EOP values at t (zero without a table).
-eop_values eop_at(const eop_table& eop, const epoch& t) { return eop.empty() ? eop_values{} : eop.at(t); }
-
 report_table state_table(frame_id frame, const trajectory& orbit, const std::vector<double>& times, const eop_table& eop) {
   report_table table;
   table.name = "state_" + std::string(to_string(frame));
@@ -30,7 +27,7 @@ report_table state_table(frame_id frame, const trajectory& orbit, const std::vec
   for (std::size_t k = 0; k < times.size(); ++k) {
     const cartesian_state s = frame == frame_id::gcrf
                                   ? orbit.states_gcrf[k]
-                                  : transform(orbit.states_gcrf[k], frame_id::gcrf, frame, orbit.epochs[k], eop_at(eop, orbit.epochs[k]));
+                                  : transform(orbit.states_gcrf[k], frame_id::gcrf, frame, orbit.epochs[k], eop.at_or_zero(orbit.epochs[k]));
     table.rows.push_back({times[k], orbit.epochs[k].to_iso8601(time_scale::utc, 3), s.r.x() / km,
                           s.r.y() / km, s.r.z() / km, s.v.x() / km, s.v.y() / km, s.v.z() / km});
   }
@@ -147,7 +144,7 @@ report_section analysis_entry<propagate_analysis_settings>::run(const propagate_
     geo.title = "Geodetic coordinates (WGS-84)";
     geo.columns = {{"time", "s"}, {"latitude", "deg"}, {"longitude", "deg"}, {"height", "km"}};
     for (std::size_t k = 0; k < times.size(); ++k) {
-      const cartesian_state s_itrf = transform(orbit.states_gcrf[k], frame_id::gcrf, frame_id::itrf, orbit.epochs[k], eop_at(eop, orbit.epochs[k]));
+      const cartesian_state s_itrf = transform(orbit.states_gcrf[k], frame_id::gcrf, frame_id::itrf, orbit.epochs[k], eop.at_or_zero(orbit.epochs[k]));
       const geodetic_coordinates g = itrf_to_geodetic(s_itrf.r);
       geo.rows.push_back({times[k], g.latitude / deg, g.longitude / deg, g.height / km});
     }

@@ -36,7 +36,7 @@ const earth_orientation_cache::node& earth_orientation_cache::node_at(std::int64
   }
   if (!m_filled[k]) {
     const epoch t = epoch() + static_cast<double>(index) * m_spacing;
-    const eop_values e = m_eop.empty() ? eop_values{} : m_eop.at(t);
+    const eop_values e = m_eop.at_or_zero(t);
     const julian_date tt = t.to_julian_date(time_scale::tt);
     double x = 0.0, y = 0.0;
     eraXy06(tt.jd1, tt.jd2, &x, &y);

@@ -66,6 +66,8 @@ class eop_table {
 
   /// True when the table has no rows.
   bool empty() const { return m_rows.empty(); }
+  /// at(t), or zero EOP (UT1 = UTC, no polar motion) for an empty table.
+  eop_values at_or_zero(const epoch& t) const { return empty() ? eop_values{} : at(t); }
   /// Number of rows.
   std::size_t size() const { return m_rows.size(); }
   /// UTC MJD of the first row (throws invalid_input for an empty table).
