@@ -107,10 +107,10 @@ void bind_numerical(py::module_& m) {
                                           : gravity_settings{"file", degree, order, gravity_file};
         fs.drag.enabled = drag;
         fs.srp.enabled = srp;
-        fs.srp.shadow = shadow;
+        fs.srp.shadow = shadow_model_names.parse(shadow, "shadow");
         fs.srp.solar_pressure = solar_pressure;
         fs.srp.earth_radius = shadow_earth_radius;
-        fs.third_bodies = third_bodies;
+        for (const std::string& body : third_bodies) fs.third_bodies.push_back(third_body_names.parse(body, "third_bodies"));
         fs.relativity = relativity;
         fs.ephemeris = ephemeris_from_text(ephemeris);
         spacecraft_settings sc{mass, drag_area, drag_coefficient, srp_area, reflectivity_coefficient};

@@ -177,10 +177,6 @@ inline std::string order_expected(const gravity_model_rule& r, int degree) {
   return "an integer in [0, " + std::to_string(degree) + "] (0 <= order <= degree)";
 }
 
-/// Shadow models of solar radiation pressure (forces.srp.shadow).
-inline constexpr std::array<std::string_view, 3> shadows{"none", "cylindrical", "conical"};
-/// Third bodies (forces.third_body).
-inline constexpr std::array<std::string_view, 2> third_bodies{"sun", "moon"};
 /// Named ephemerides (forces.ephemeris; else {file: <path>}).
 inline constexpr std::array<std::string_view, 2> ephemerides{"de421", "analytic"};
 // The environment analyses (atomic_oxygen, meteoroids, debris, impacts).

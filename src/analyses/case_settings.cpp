@@ -205,9 +205,6 @@ void validate_gravity(const gravity_settings& g, const input_location& case_file
 
 void validate_forces(const force_settings& f, const input_location& at) {
   validate_gravity(f.gravity, at);
-  if (!rules::is_one_of(f.srp.shadow, rules::shadows)) {
-    fail(at, "forces.srp.shadow", quoted(f.srp.shadow), "is not a known shadow model", rules::one_of(rules::shadows));
-  }
   check(at, "forces.srp.solar_pressure", f.srp.solar_pressure, rules::solar_pressure);
   check(at, "forces.srp.earth_radius", f.srp.earth_radius, rules::shadow_earth_radius);
   if (f.ephemeris.source == ephemeris_source::file && f.ephemeris.file.empty()) {
@@ -216,12 +213,9 @@ void validate_forces(const force_settings& f, const input_location& at) {
   }
   for (std::size_t i = 0; i < f.third_bodies.size(); ++i) {
     const std::string key = "forces.third_body[" + std::to_string(i) + "]";
-    if (!rules::is_one_of(f.third_bodies[i], rules::third_bodies)) {
-      fail(at, key, quoted(f.third_bodies[i]), "is not a third body", rules::one_of(rules::third_bodies));
-    }
     for (std::size_t j = 0; j < i; ++j) {
       if (f.third_bodies[i] == f.third_bodies[j]) {
-        fail(at, key, quoted(f.third_bodies[i]), "repeats third_body[" + std::to_string(j) + "]",
+        fail(at, key, quoted(to_string(f.third_bodies[i])), "repeats third_body[" + std::to_string(j) + "]",
              "each body at most once");
       }
     }

@@ -68,15 +68,16 @@ built_force_model make_force_model(const force_settings& forces, const spacecraf
   if (!(spacecraft.mass > 0.0)) throw invalid_input("spacecraft.mass must be > 0 kg");
   built_force_model out;
   add_gravity(forces.gravity, out);
-  for (const std::string& body : forces.third_bodies) {
-    if (body == "sun") {
-      out.forces.add(third_body_term{third_body_id::sun, constants::sun_gm});
-      out.description.push_back("third body: Sun, GM = 1.32712440018e20 m^3/s^2 (DE421)");
-    } else if (body == "moon") {
-      out.forces.add(third_body_term{third_body_id::moon, constants::moon_gm});
-      out.description.push_back("third body: Moon, GM = 4.902800066e12 m^3/s^2 (DE421)");
-    } else {
-      throw invalid_input("forces.third_body: value '" + body + "' is unknown: expected sun or moon");
+  for (const third_body_id body : forces.third_bodies) {
+    switch (body) {
+      case third_body_id::sun:
+        out.forces.add(third_body_term{third_body_id::sun, constants::sun_gm});
+        out.description.push_back("third body: Sun, GM = 1.32712440018e20 m^3/s^2 (DE421)");
+        break;
+      case third_body_id::moon:
+        out.forces.add(third_body_term{third_body_id::moon, constants::moon_gm});
+        out.description.push_back("third body: Moon, GM = 4.902800066e12 m^3/s^2 (DE421)");
+        break;
     }
   }
   if (forces.drag.enabled) {
@@ -101,14 +102,11 @@ built_force_model make_force_model(const force_settings& forces, const spacecraf
                           " m: expected a radius > 0, e.g. 6378137 m");
     srp.pressure_at_1au = forces.srp.solar_pressure;
     srp.occulting_radius = forces.srp.earth_radius;
-    if (forces.srp.shadow == "none") srp.shadow = shadow_model::none;
-    else if (forces.srp.shadow == "cylindrical") srp.shadow = shadow_model::cylindrical;
-    else if (forces.srp.shadow == "conical") srp.shadow = shadow_model::conical;
-    else throw invalid_input("forces.srp.shadow: value '" + forces.srp.shadow + "' is unknown: expected none, cylindrical or conical");
+    srp.shadow = forces.srp.shadow;
     out.forces.add(srp);
     out.description.push_back(format("solar radiation pressure: cannonball Cr = %g, A = %g m^2, P(1 AU) = %.6g N/m^2, shadow ",
                                      srp.reflectivity_coefficient, srp.area, srp.pressure_at_1au) +
-                              forces.srp.shadow + (srp.moon_shadow ? " (Earth and Moon)" : " (Earth)") +
+                              std::string(to_string(srp.shadow)) + (srp.moon_shadow ? " (Earth and Moon)" : " (Earth)") +
                               (srp.shadow == shadow_model::none ? std::string()
                                                                 : format(", Earth radius %.10g m", srp.occulting_radius)));
   }

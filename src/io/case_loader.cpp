@@ -746,18 +746,17 @@ class case_reader {
     read_drag(entry(m, "drag"));
     read_srp(entry(m, "srp"));
     if (auto bodies = entry(m, "third_body")) {
-      const std::vector<std::string_view> names = to_vector(rules::third_bodies);
       const std::vector<yaml_value> items = bodies->as_list("a list of third bodies, e.g. [sun, moon]");
       for (std::size_t i = 0; i < items.size(); ++i) {
-        const std::string name = read_name(items[i], names, "a third body");
+        const third_body_id body = read_choice(items[i], third_body_names);
         for (std::size_t j = 0; j < i; ++j) {
-          if (f.third_bodies[j] == name) {
-            items[i].fail("value '" + name + "' repeats third_body[" + std::to_string(j) + "] (at " +
-                              items[j].position() + ")",
+          if (f.third_bodies[j] == body) {
+            items[i].fail("value '" + std::string(to_string(body)) + "' repeats third_body[" + std::to_string(j) +
+                              "] (at " + items[j].position() + ")",
                           "each body at most once");
           }
         }
-        f.third_bodies.push_back(name);
+        f.third_bodies.push_back(body);
       }
     } else {
       note_default("forces.third_body", "[]");
@@ -1131,9 +1130,9 @@ class case_reader {
       m = v->as_map({"shadow", "moon_shadow", "solar_pressure", "solar_irradiance", "earth_radius"}, expected);
     }
     if (auto shadow = entry(m, "shadow")) {
-      r.shadow = read_name(*shadow, to_vector(rules::shadows), "a known shadow model");
+      r.shadow = read_choice(*shadow, shadow_model_names);
     } else {
-      note_default(key + ".shadow", defaults.shadow);
+      note_default(key + ".shadow", std::string(to_string(defaults.shadow)));
     }
     r.moon_shadow = optional_bool(m, key, "moon_shadow", defaults.moon_shadow);
     // The pressure at 1 au, or the irradiance it is (P = S / c): one of the two.

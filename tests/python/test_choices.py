@@ -60,3 +60,14 @@ def test_atomic_oxygen_surface_names():
     assert along["fluence"] == pytest.approx(ram["fluence"], rel=0.01)
     with pytest.raises(ValueError, match=r"surface: value 'rams' is not a surface orientation .*\(did you mean 'ram'\?\)"):
         satforge.atomic_oxygen_exposure(STATE, START, START, duration, surface="rams", **common)
+
+
+def test_numerical_shadow_and_third_body_names():
+    times = np.array([0.0, 600.0])
+    r = satforge.propagate_numerical(START, STATE, times, gravity="point_mass", srp=True, shadow="cylindrical",
+                                     third_bodies=["sun", "moon"], eop="none")
+    assert any("shadow cylindrical" in line for line in r["force_model"])
+    with pytest.raises(ValueError, match=r"shadow: value 'conic' is not a known shadow model \(did you mean 'conical'\?\)"):
+        satforge.propagate_numerical(START, STATE, times, gravity="point_mass", srp=True, shadow="conic", eop="none")
+    with pytest.raises(ValueError, match=r"third_bodies: value 'jupiter' is not a third body: expected one of sun, moon"):
+        satforge.propagate_numerical(START, STATE, times, gravity="point_mass", third_bodies=["jupiter"], eop="none")

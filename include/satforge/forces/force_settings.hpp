@@ -9,6 +9,8 @@
 #include "satforge/bodies/ephemeris_settings.hpp"
 #include "satforge/core/constants.hpp"
 #include "satforge/core/input_location.hpp"
+#include "satforge/forces/solar_radiation_pressure.hpp"
+#include "satforge/forces/third_body.hpp"
 
 namespace satforge {
 
@@ -40,7 +42,7 @@ struct drag_settings {
 /// Solar radiation pressure (cannonball).
 struct srp_settings {
   bool enabled = false;
-  std::string shadow = "conical";  ///< "none", "cylindrical" or "conical" (with penumbra)
+  shadow_model shadow = shadow_model::conical;  ///< none, cylindrical or conical (with penumbra)
   bool moon_shadow = false;        ///< also the Moon's conical shadow
   /// Radiation pressure on a perfect absorber at 1 au (constants::au) [N/m^2]: the total solar
   /// irradiance over c. Default constants::solar_pressure_1au = 1361 W/m^2 / c = 4.5398e-6 N/m^2
@@ -58,7 +60,7 @@ struct force_settings {
   gravity_settings gravity;
   drag_settings drag;
   srp_settings srp;
-  std::vector<std::string> third_bodies;  ///< of "sun", "moon"
+  std::vector<third_body_id> third_bodies;  ///< each at most once
   bool relativity = false;                ///< Schwarzschild term
   /// The Sun and Moon of the third-body and SRP terms, of the Harris-Priester drag bulge and of
   /// the eclipse events (given to make_environment, propagation/numerical_propagator.hpp).

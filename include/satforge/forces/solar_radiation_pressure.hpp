@@ -11,12 +11,21 @@
 
 #include "satforge/bodies/shadow.hpp"
 #include "satforge/core/constants.hpp"
+#include "satforge/core/name_table.hpp"
 #include "satforge/forces/force_term.hpp"
 
 namespace satforge {
 
 /// Earth shadow model for SRP.
 enum class shadow_model { none, cylindrical, conical };
+
+/// The one name table of shadow_model (forces.srp.shadow, Python's `shadow=`).
+inline constexpr name_table<shadow_model, 3> shadow_model_names{
+    {{{shadow_model::none, "none"}, {shadow_model::cylindrical, "cylindrical"}, {shadow_model::conical, "conical"}}},
+    "a known shadow model"};
+
+/// "none", "cylindrical" or "conical".
+inline std::string_view to_string(shadow_model shadow) { return shadow_model_names.to_string(shadow); }
 
 struct solar_radiation_pressure_term {
   double reflectivity_coefficient = 1.3;  ///< Cr [-]

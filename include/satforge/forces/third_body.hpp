@@ -5,12 +5,20 @@
 #include <string>
 
 #include "satforge/core/constants.hpp"
+#include "satforge/core/name_table.hpp"
 #include "satforge/forces/eval_context.hpp"
 
 namespace satforge {
 
 /// Which third body.
 enum class third_body_id { sun, moon };
+
+/// The one name table of third_body_id (forces.third_body, Python's `third_bodies=`).
+inline constexpr name_table<third_body_id, 2> third_body_names{
+    {{{third_body_id::sun, "sun"}, {third_body_id::moon, "moon"}}}, "a third body"};
+
+/// "sun" or "moon".
+inline std::string_view to_string(third_body_id body) { return third_body_names.to_string(body); }
 
 struct third_body_term {
   third_body_id body = third_body_id::sun;

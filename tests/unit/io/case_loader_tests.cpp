@@ -307,7 +307,7 @@ TEST_CASE("case loader: the numerical example in cases/README.md loads", "[io][c
   CHECK(s.forces.gravity.degree == 8);
   CHECK(s.forces.drag.enabled);
   CHECK(s.forces.srp.enabled);
-  CHECK(s.forces.third_bodies == std::vector<std::string>{"sun", "moon"});
+  CHECK(s.forces.third_bodies == std::vector{third_body_id::sun, third_body_id::moon});
   CHECK(s.spacecraft.mass == 55.0);
 }
 
@@ -340,11 +340,11 @@ TEST_CASE("case loader: a complete numerical case in SI", "[io][case][numerical]
   CHECK(air.h0 == 700e3);
   CHECK(air.scale_height == Approx(88667.0).epsilon(1e-15));  // plain number: km
   CHECK(f.srp.enabled);
-  CHECK(f.srp.shadow == "cylindrical");
+  CHECK(f.srp.shadow == shadow_model::cylindrical);
   CHECK(f.srp.moon_shadow);
   CHECK(f.srp.solar_pressure == 4.56e-6);
   CHECK(f.srp.earth_radius == 6378137.0);
-  CHECK(f.third_bodies == std::vector<std::string>{"sun", "moon"});
+  CHECK(f.third_bodies == std::vector{third_body_id::sun, third_body_id::moon});
   CHECK(f.relativity);
   CHECK(f.ephemeris.source == ephemeris_source::analytic);
   CHECK(s.defaults_applied.empty());
@@ -355,7 +355,7 @@ TEST_CASE("case loader: numerical defaults, drag: true and srp: {shadow: cylindr
   CHECK(s.forces.drag.enabled);
   CHECK(s.environment.atmosphere.model == atmosphere_kind::exponential);
   CHECK(s.forces.srp.enabled);
-  CHECK(s.forces.srp.shadow == "cylindrical");
+  CHECK(s.forces.srp.shadow == shadow_model::cylindrical);
   CHECK_FALSE(s.forces.srp.moon_shadow);
   CHECK(s.forces.gravity.model == "egm96");
   CHECK(s.forces.gravity.degree == 2);

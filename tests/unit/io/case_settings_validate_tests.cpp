@@ -173,8 +173,8 @@ TEST_CASE("validate: a valid numerical case passes", "[io][validate][numerical]"
   s.environment.atmosphere.rho0 = 3.614e-13;
   s.environment.atmosphere.h0 = 700e3;
   s.environment.atmosphere.scale_height = 88667.0;
-  s.forces.srp = {true, "none", false};
-  s.forces.third_bodies = {"moon", "sun"};
+  s.forces.srp = {true, shadow_model::none, false};
+  s.forces.third_bodies = {third_body_id::moon, third_body_id::sun};
   s.forces.relativity = true;
   s.spacecraft = {5.0, 0.0, 0.0, 0.0, 2.0};  // the limits: areas and Cd >= 0, Cr <= 2
   s.propagation.equations = equations_form::cowell;
@@ -233,14 +233,14 @@ TEST_CASE("validate: force names and gravity degree and order", "[io][validate][
                     Contains("environment.atmosphere: value 'jacchia71' is not a known atmosphere: expected one of "
                              "exponential, simple_exponential, us1976, harris_priester"));
   s = numerical_case();
-  s.forces.srp.shadow = "penumbra";
-  CHECK_THAT(error_of(s), Contains("forces.srp.shadow: value 'penumbra' is not a known shadow model"));
+  CHECK_THROWS_WITH(shadow_model_names.parse("penumbra", "forces.srp.shadow"),
+                    Contains("forces.srp.shadow: value 'penumbra' is not a known shadow model"));
   s = numerical_case();
-  s.forces.third_bodies = {"sun", "moon", "sun"};
+  s.forces.third_bodies = {third_body_id::sun, third_body_id::moon, third_body_id::sun};
   CHECK(error_of(s) == "<input>: forces.third_body[2]: value 'sun' repeats third_body[0]: expected each body at most "
                        "once");
-  s.forces.third_bodies = {"jupiter"};
-  CHECK_THAT(error_of(s), Contains("forces.third_body[0]: value 'jupiter' is not a third body: expected sun or moon"));
+  CHECK_THROWS_WITH(third_body_names.parse("jupiter", "forces.third_body[0]"),
+                    Contains("forces.third_body[0]: value 'jupiter' is not a third body: expected one of sun, moon"));
   CHECK_THROWS_WITH(equations_form_names.parse("gauss", "propagation.equations"),
                     "propagation.equations: value 'gauss' is not a known form of the equations of motion: expected "
                     "one of equinoctial, cowell, encke");
@@ -256,7 +256,7 @@ TEST_CASE("validate: numerical settings with another propagator", "[io][validate
   CHECK(error_of(s) == "<input>: forces: forces are used only by propagator: numerical, but propagation.propagator is "
                        "kepler: expected propagation.propagator: numerical (or the default forces)");
   s = valid_case();
-  s.forces.third_bodies = {"sun"};
+  s.forces.third_bodies = {third_body_id::sun};
   s.propagation.propagator = propagator_kind::j2_secular;
   CHECK_THAT(error_of(s), Contains("forces: forces are used only by propagator: numerical, but propagation.propagator "
                                    "is j2_secular"));
