@@ -221,9 +221,9 @@ TEST_CASE("Orekit's SRP constants from force settings (forces.srp solar_pressure
   // The case-file form of orekit_srp(): what a user writes to compare with Orekit's defaults.
   force_settings f;
   f.gravity = {"egm96", 8, 8};
-  f.third_bodies = {"sun", "moon"};
+  f.third_bodies = {third_body_id::sun, third_body_id::moon};
   f.srp.enabled = true;
-  f.srp.shadow = "conical";
+  f.srp.shadow = shadow_model::conical;
   f.srp.solar_pressure = 4.56e-6 * std::pow(149597870000.0 / constants::au, 2);  // 4.56e-6 at Orekit's D_REF
   f.srp.earth_radius = constants::wgs84_a;
   spacecraft_settings sc;

@@ -27,7 +27,7 @@ namespace {
 const epoch start = epoch::from_calendar(2023, 3, 21, 0, 0, 0.0);
 
 /// SRP alone (point-mass gravity first, index 0), shadow `shadow`, pressure and radius as given.
-built_force_model srp_model(double pressure, double radius, const std::string& shadow = "conical") {
+built_force_model srp_model(double pressure, double radius, shadow_model shadow = shadow_model::conical) {
   force_settings f;
   f.gravity.model = "point_mass";
   f.srp.enabled = true;
@@ -103,7 +103,7 @@ TEST_CASE("forces.srp.earth_radius: the occulting sphere of the SRP shadow", "[f
   // The acceleration is nu times the unshadowed one: the ratio is the ratio of the shadow functions.
   CHECK(a1.norm() / a0.norm() == Approx(nu1 / nu0).epsilon(1e-13));
   CHECK(srp_model(4.56e-6, constants::wgs84_a).description.at(1).find("Earth radius 6378137 m") != std::string::npos);
-  CHECK(srp_model(4.56e-6, constants::wgs84_a, "none").forces.term_acceleration(1, c).norm() ==
+  CHECK(srp_model(4.56e-6, constants::wgs84_a, shadow_model::none).forces.term_acceleration(1, c).norm() ==
         Approx(a0.norm() / nu0).epsilon(1e-13));
   CHECK_THROWS_AS(srp_model(4.56e-6, 0.0), invalid_input);
 }
