@@ -100,11 +100,12 @@ void bind_numerical(py::module_& m) {
          const std::shared_ptr<space_weather_source>& space_weather, double solar_pressure, double shadow_earth_radius,
          const std::string& ephemeris) {
         force_settings fs;
-        if (!gravity_file.empty() && gravity != "egm96")
+        const gravity_model_kind gravity_model = gravity_model_names.parse(gravity, "gravity");
+        if (!gravity_file.empty() && gravity_model != gravity_model_kind::egm96)
           throw invalid_input("gravity '" + gravity + "' and gravity_file '" + gravity_file +
                               "': expected one of them (gravity_file replaces the model)");
-        fs.gravity = gravity_file.empty() ? gravity_settings{gravity, degree, order}
-                                          : gravity_settings{"file", degree, order, gravity_file};
+        fs.gravity = gravity_file.empty() ? gravity_settings{gravity_model, degree, order}
+                                          : gravity_settings{gravity_model_kind::file, degree, order, gravity_file};
         fs.drag.enabled = drag;
         fs.srp.enabled = srp;
         fs.srp.shadow = shadow_model_names.parse(shadow, "shadow");

@@ -12,6 +12,7 @@
 
 #include "satforge/core/constants.hpp"
 #include "satforge/core/math.hpp"
+#include "satforge/forces/gravity_model.hpp"
 #include "satforge/frames/frame_id.hpp"
 
 namespace satforge::case_rules {
@@ -138,42 +139,39 @@ inline constexpr value_range torquer_count{0.0, false, 100.0, false, 1.0, "", "a
 
 /// A gravity model and the degrees it offers.
 struct gravity_model_rule {
-  std::string_view name;
+  gravity_model_kind model;
   bool has_degree;   ///< false: GM only (no degree, no order)
   int min_degree;
   int max_degree;
   bool zonal_only;   ///< order must be 0
 };
-/// Gravity models a case may name (forces.gravity.model), and "file" (forces.gravity.file:
+/// Gravity models a case may name (forces.gravity.model), and file (forces.gravity.file:
 /// spherical harmonics of an ICGEM file, to its max_degree, checked by validate()).
 inline constexpr std::array<gravity_model_rule, 5> gravity_model_rules{{
-    {"point_mass", false, 0, 0, false},
-    {"zonal", true, 2, 6, true},    // closed-form J2..J6
-    {"egm96", true, 2, 120, false}, // spherical harmonics, to degree 120
-    {"jgm3", true, 2, 70, false},   // spherical harmonics, to degree 70
-    {"file", true, 2, 2700, false}, // an ICGEM file: to its max_degree (read_icgem holds 2700)
+    {gravity_model_kind::point_mass, false, 0, 0, false},
+    {gravity_model_kind::zonal, true, 2, 6, true},    // closed-form J2..J6
+    {gravity_model_kind::egm96, true, 2, 120, false}, // spherical harmonics, to degree 120
+    {gravity_model_kind::jgm3, true, 2, 70, false},   // spherical harmonics, to degree 70
+    {gravity_model_kind::file, true, 2, 2700, false}, // an ICGEM file: to its max_degree (read_icgem holds 2700)
 }};
-/// The gravity model of forces.gravity.file.
-inline constexpr std::string_view gravity_file_model = "file";
-inline constexpr std::array<std::string_view, 4> gravity_models{"point_mass", "zonal", "egm96", "jgm3"};
 
-/// The rule of `model`, or nullptr for an unknown model.
-inline const gravity_model_rule* find_gravity_model(std::string_view model) {
+/// The rule of `model`.
+inline const gravity_model_rule& find_gravity_model(gravity_model_kind model) {
   for (const gravity_model_rule& r : gravity_model_rules) {
-    if (r.name == model) return &r;
+    if (r.model == model) return r;
   }
-  return nullptr;
+  return gravity_model_rules.front();  // not reached: every model has a row
 }
 
 /// "an integer in [2, 120] for model egm96".
 inline std::string degree_expected(const gravity_model_rule& r) {
   return "an integer in [" + std::to_string(r.min_degree) + ", " + std::to_string(r.max_degree) + "] for model " +
-         std::string(r.name);
+         std::string(to_string(r.model));
 }
 
 /// "an integer in [0, 8] (<= degree)", or "0 for model zonal (zonal terms only)".
 inline std::string order_expected(const gravity_model_rule& r, int degree) {
-  if (r.zonal_only) return "0 for model " + std::string(r.name) + " (zonal terms only)";
+  if (r.zonal_only) return "0 for model " + std::string(to_string(r.model)) + " (zonal terms only)";
   return "an integer in [0, " + std::to_string(degree) + "] (0 <= order <= degree)";
 }
 

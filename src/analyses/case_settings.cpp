@@ -178,23 +178,20 @@ void validate_gravity_file(const gravity_settings& g, const input_location& at) 
 
 void validate_gravity(const gravity_settings& g, const input_location& case_file) {
   const input_location& at = g.where.line > 0 ? g.where : case_file;
-  const rules::gravity_model_rule* rule = rules::find_gravity_model(g.model);
-  if (rule == nullptr) {
-    fail(at, "forces.gravity.model", quoted(g.model), "is not a known gravity model",
-         rules::one_of(rules::gravity_models));
-  }
-  if (g.model != rules::gravity_file_model && !g.file.empty()) {
-    fail(at, "forces.gravity.file", quoted(g.file), "is given with model " + g.model,
+  const rules::gravity_model_rule& rule = rules::find_gravity_model(g.model);
+  const std::string model(to_string(g.model));
+  if (g.model != gravity_model_kind::file && !g.file.empty()) {
+    fail(at, "forces.gravity.file", quoted(g.file), "is given with model " + model,
          "either model (a shipped field) or file (model 'file')");
   }
-  if (!rule->has_degree) return;  // GM only: degree and order are not used
-  if (g.model == rules::gravity_file_model) validate_gravity_file(g, at);
-  if (g.degree < rule->min_degree || g.degree > rule->max_degree) {
-    fail(at, "forces.gravity.degree", std::to_string(g.degree), "is out of range for model " + g.model,
-         rules::degree_expected(*rule));
+  if (!rule.has_degree) return;  // GM only: degree and order are not used
+  if (g.model == gravity_model_kind::file) validate_gravity_file(g, at);
+  if (g.degree < rule.min_degree || g.degree > rule.max_degree) {
+    fail(at, "forces.gravity.degree", std::to_string(g.degree), "is out of range for model " + model,
+         rules::degree_expected(rule));
   }
-  const std::string expected = rules::order_expected(*rule, g.degree);
-  if (g.order < 0 || (rule->zonal_only && g.order != 0)) {
+  const std::string expected = rules::order_expected(rule, g.degree);
+  if (g.order < 0 || (rule.zonal_only && g.order != 0)) {
     fail(at, "forces.gravity.order", std::to_string(g.order), "is out of range", expected);
   }
   if (g.order > g.degree) {

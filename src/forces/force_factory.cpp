@@ -24,13 +24,14 @@ std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0
 }
 
 void add_gravity(const gravity_settings& g, built_force_model& out) {
-  if (g.model == "point_mass") {
+  const std::string name(to_string(g.model));
+  if (g.model == gravity_model_kind::point_mass) {
     out.forces.add(point_mass_term{constants::egm96_gm});
     out.central_gm = constants::egm96_gm;
     out.description.push_back("gravity: point mass, GM = 3.986004415e14 m^3/s^2 (EGM96)");
     return;
   }
-  if (g.model == "zonal") {
+  if (g.model == gravity_model_kind::zonal) {
     if (g.degree < 2 || g.degree > 6 || g.order != 0)
       throw invalid_input("forces.gravity: zonal model needs degree 2..6 and order 0, got degree " +
                           std::to_string(g.degree) + " order " + std::to_string(g.order));
@@ -43,22 +44,23 @@ void add_gravity(const gravity_settings& g, built_force_model& out) {
                               " (EGM96 values) about the ITRF pole");
     return;
   }
-  if (g.model == "egm96" || g.model == "jgm3" || g.model == "file") {
-    const bool from_file = g.model == "file";
+  if (g.model == gravity_model_kind::egm96 || g.model == gravity_model_kind::jgm3 || g.model == gravity_model_kind::file) {
+    const bool from_file = g.model == gravity_model_kind::file;
     const gravity_coefficients coefficients =
-        from_file ? read_icgem(g.file, g.degree, g.order) : load_gravity_model(g.model, g.degree, g.order);
+        from_file ? read_icgem(g.file, g.degree, g.order) : load_gravity_model(name, g.degree, g.order);
     auto field = std::make_shared<spherical_harmonic_gravity>(coefficients, g.degree, g.order);
     out.central_gm = field->gm();
     out.forces.add(harmonic_gravity_term{field});
-    const std::string name =
+    const std::string shown =
         from_file ? (coefficients.model_name.empty() ? std::string("ICGEM file") : coefficients.model_name) + " (" + g.file + ")"
-                  : g.model;
-    out.description.push_back("gravity: " + name + " spherical harmonics " + std::to_string(g.degree) + "x" +
+                  : name;
+    out.description.push_back("gravity: " + shown + " spherical harmonics " + std::to_string(g.degree) + "x" +
                               std::to_string(g.order) + " in ITRF (Holmes-Featherstone), GM = " +
                               format("%.10g", field->gm()) + " m^3/s^2, R = " + format("%.8g", field->radius()) + " m");
     return;
   }
-  throw invalid_input("forces.gravity.model: value '" + g.model + "' is unknown: expected point_mass, zonal, egm96, jgm3 or file");
+  throw invalid_input("forces.gravity.model: value " + std::to_string(static_cast<int>(g.model)) + " is not " +
+                      std::string(gravity_model_names.what) + ": expected " + gravity_model_names.one_of());
 }
 
 }  // namespace

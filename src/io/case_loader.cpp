@@ -782,22 +782,23 @@ class case_reader {
         file->fail("value '" + file->written() + "' is given together with model (at " + model->position() + ")",
                    "either model (a shipped field) or file (an ICGEM .gfc file)");
       }
-      g.model = read_name(*model, to_vector(rules::gravity_models), "a known gravity model");
+      g.model = read_choice(*model, gravity_model_names);
     } else if (file) {
       // An ICGEM file, relative to the case file's folder; validate() reads its header.
-      g.model = rules::gravity_file_model;
+      g.model = gravity_model_kind::file;
       g.file = case_relative(file->as_nonempty_text("the path of an ICGEM .gfc gravity-field file"));
     } else {
-      note_default(key + ".model", defaults.model);
+      note_default(key + ".model", std::string(to_string(defaults.model)));
     }
-    const rules::gravity_model_rule& rule = *rules::find_gravity_model(g.model);
+    const rules::gravity_model_rule& rule = rules::find_gravity_model(g.model);
     const auto degree = entry(m, "degree");
     const auto order = entry(m, "order");
     if (!rule.has_degree) {
       for (const auto& given : {degree, order}) {
         if (given) {
-          given->fail("value '" + given->written() + "' is given for model " + g.model,
-                      "no degree or order for " + g.model + " (GM only)");
+          const std::string name(to_string(g.model));
+          given->fail("value '" + given->written() + "' is given for model " + name,
+                      "no degree or order for " + name + " (GM only)");
         }
       }
       g.degree = 0;

@@ -71,3 +71,11 @@ def test_numerical_shadow_and_third_body_names():
         satforge.propagate_numerical(START, STATE, times, gravity="point_mass", srp=True, shadow="conic", eop="none")
     with pytest.raises(ValueError, match=r"third_bodies: value 'jupiter' is not a third body: expected one of sun, moon"):
         satforge.propagate_numerical(START, STATE, times, gravity="point_mass", third_bodies=["jupiter"], eop="none")
+
+
+def test_numerical_gravity_names():
+    times = np.array([0.0, 600.0])
+    r = satforge.propagate_numerical(START, STATE, times, gravity="jgm3", degree=4, order=4, eop="none")
+    assert any("jgm3 spherical harmonics 4x4" in line for line in r["force_model"])
+    with pytest.raises(ValueError, match=r"gravity: value 'egm69' is not a known gravity model \(did you mean 'egm96'\?\)"):
+        satforge.propagate_numerical(START, STATE, times, gravity="egm69", eop="none")

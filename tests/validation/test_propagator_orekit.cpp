@@ -220,7 +220,7 @@ TEST_CASE("event times: ascending nodes and eclipse entry/exit against Orekit") 
 TEST_CASE("Orekit's SRP constants from force settings (forces.srp solar_pressure, earth_radius) reproduce its run") {
   // The case-file form of orekit_srp(): what a user writes to compare with Orekit's defaults.
   force_settings f;
-  f.gravity = {"egm96", 8, 8};
+  f.gravity = {gravity_model_kind::egm96, 8, 8};
   f.third_bodies = {third_body_id::sun, third_body_id::moon};
   f.srp.enabled = true;
   f.srp.shadow = shadow_model::conical;

@@ -9,6 +9,7 @@
 #include "satforge/bodies/ephemeris_settings.hpp"
 #include "satforge/core/constants.hpp"
 #include "satforge/core/input_location.hpp"
+#include "satforge/forces/gravity_model.hpp"
 #include "satforge/forces/solar_radiation_pressure.hpp"
 #include "satforge/forces/third_body.hpp"
 
@@ -16,21 +17,21 @@ namespace satforge {
 
 /// Earth gravity.
 struct gravity_settings {
-  /// "point_mass" (GM only), "zonal" (closed-form J2..J6, `degree` 2..6), a shipped
-  /// spherical-harmonic field: "egm96" (to degree 120) or "jgm3" (to 70), or "file": the ICGEM
+  /// point_mass (GM only), zonal (closed-form J2..J6, `degree` 2..6), a shipped
+  /// spherical-harmonic field: egm96 (to degree 120) or jgm3 (to 70), or file: the ICGEM
   /// .gfc file `file` (to its max_degree; its GM and radius).
-  std::string model = "egm96";
+  gravity_model_kind model = gravity_model_kind::egm96;
   int degree = 2;  ///< maximum degree
   int order = 0;   ///< maximum order (<= degree; 0 for zonal terms only)
-  /// model "file": the path of an ICGEM .gfc gravity-field file (a case file's is relative to
+  /// model file: the path of an ICGEM .gfc gravity-field file (a case file's is relative to
   /// its folder, resolved by the loader).
   std::string file;
   input_location where;  ///< where the gravity was given (for messages)
 
   gravity_settings() = default;
-  /// `model` to `degree` and `order` (and for model "file", the file).
-  gravity_settings(std::string model_, int degree_, int order_, std::string file_ = {})
-      : model(std::move(model_)), degree(degree_), order(order_), file(std::move(file_)) {}
+  /// `model` to `degree` and `order` (and for model file, the file).
+  gravity_settings(gravity_model_kind model_, int degree_, int order_, std::string file_ = {})
+      : model(model_), degree(degree_), order(order_), file(std::move(file_)) {}
 };
 
 /// Atmospheric drag (cannonball). The atmosphere and its space weather are not drag settings:

@@ -139,7 +139,7 @@ TEST_CASE("atomic_oxygen reads the case's one trajectory: numerical with drag de
   // (measured: 6e-13 relative in the fluence).
   case_settings point_mass = c;
   point_mass.propagation.propagator = propagator_kind::numerical;
-  point_mass.forces.gravity.model = "point_mass";
+  point_mass.forces.gravity.model = gravity_model_kind::point_mass;
   const report two_body_numerical = run_case(point_mass);
   CHECK_THAT(two_body_numerical.sections.at(0).notes.at(0), Catch::Contains("numerical (CVODE Adams"));
   CHECK(fluence(two_body_numerical) == Approx(fluence(kepler)).epsilon(1e-9));

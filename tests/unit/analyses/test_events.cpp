@@ -117,7 +117,7 @@ TEST_CASE("events: nodes and apsides over a day, two-body, against Kepler's laws
   c.propagation.duration = 86400.0;
   c.propagation.step = 3600.0;
   c.propagation.eop = eop_settings::parse("none");
-  c.forces.gravity = {"point_mass", 0, 0};
+  c.forces.gravity = {gravity_model_kind::point_mass, 0, 0};
   for (event_kind k : {event_kind::ascending_node, event_kind::descending_node, event_kind::periapsis,
                        event_kind::apoapsis}) {
     c.propagation.events.push_back(event_settings::crossing(k));
@@ -211,10 +211,10 @@ TEST_CASE("events: a manoeuvre with stop ends the propagation just after the bur
 
 TEST_CASE("forces.gravity.file: a user .gfc propagates as the shipped model at the same degree", "[analyses][gravity]") {
   const case_settings from_file = load_case_file(cases + "gravity_file.yaml");
-  CHECK(from_file.forces.gravity.model == "file");
+  CHECK(from_file.forces.gravity.model == gravity_model_kind::file);
   CHECK(from_file.forces.gravity.file == std::string(SATFORGE_TEST_DATA_DIR) + "/gravity/egm96_degree4.gfc");
   case_settings shipped = from_file;
-  shipped.forces.gravity = {"egm96", 4, 4};
+  shipped.forces.gravity = {gravity_model_kind::egm96, 4, 4};
   const report_section a = run_case(from_file).sections.front();
   const report_section b = run_case(shipped).sections.front();
   const report_table& ta = table(a, "state_gcrf");

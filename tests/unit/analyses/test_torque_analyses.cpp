@@ -121,7 +121,7 @@ TEST_CASE("HAUSAT-1 case: the torques read the case's one trajectory, numerical 
   const case_settings kepler_case = load_case_file(cases_dir + "hausat1.yaml");
   case_settings numerical_case = kepler_case;
   numerical_case.propagation.propagator = propagator_kind::numerical;
-  numerical_case.forces.gravity.model = "point_mass";
+  numerical_case.forces.gravity.model = gravity_model_kind::point_mass;
   const report kepler = run_case(kepler_case);
   const report numerical = run_case(numerical_case);
   const report_section& k = section(kepler, "Disturbance torques (worst case)");

@@ -29,7 +29,7 @@ const epoch start = epoch::from_calendar(2023, 3, 21, 0, 0, 0.0);
 /// SRP alone (point-mass gravity first, index 0), shadow `shadow`, pressure and radius as given.
 built_force_model srp_model(double pressure, double radius, shadow_model shadow = shadow_model::conical) {
   force_settings f;
-  f.gravity.model = "point_mass";
+  f.gravity.model = gravity_model_kind::point_mass;
   f.srp.enabled = true;
   f.srp.shadow = shadow;
   f.srp.solar_pressure = pressure;
@@ -110,7 +110,7 @@ TEST_CASE("forces.srp.earth_radius: the occulting sphere of the SRP shadow", "[f
 
 TEST_CASE("Harris-Priester drag takes the Sun of the propagation's environment", "[forces][drag][constants]") {
   force_settings f;
-  f.gravity.model = "point_mass";
+  f.gravity.model = gravity_model_kind::point_mass;
   f.drag.enabled = true;
   atmosphere_settings air;
   air.model = atmosphere_kind::harris_priester;

@@ -61,7 +61,7 @@ void check_drag(const std::string& atmosphere, const force_settings& f, double r
 
 force_settings drag_on() {
   force_settings f;
-  f.gravity.model = "point_mass";
+  f.gravity.model = gravity_model_kind::point_mass;
   f.drag.enabled = true;
   return f;
 }

@@ -135,7 +135,7 @@ TEST_CASE("case loader: forces.gravity.file relative to the case, checked agains
   };
   const case_settings s = load_case_text(gravity_case("{file: ../gravity/egm96_degree4.gfc, degree: 4, order: 3}"),
                                          folder + "x.yaml");
-  CHECK(s.forces.gravity.model == "file");
+  CHECK(s.forces.gravity.model == gravity_model_kind::file);
   CHECK(s.forces.gravity.file == std::string(SATFORGE_TEST_DATA_DIR) + "/gravity/egm96_degree4.gfc");
   CHECK(s.forces.gravity.degree == 4);
   CHECK(s.forces.gravity.order == 3);

@@ -303,7 +303,7 @@ TEST_CASE("case loader: the example in cases/README.md loads", "[io][case]") {
 TEST_CASE("case loader: the numerical example in cases/README.md loads", "[io][case]") {
   const case_settings s = load_case_text(readme_example(1), "cases/README.md");
   CHECK(s.propagation.propagator == propagator_kind::numerical);
-  CHECK(s.forces.gravity.model == "egm96");
+  CHECK(s.forces.gravity.model == gravity_model_kind::egm96);
   CHECK(s.forces.gravity.degree == 8);
   CHECK(s.forces.drag.enabled);
   CHECK(s.forces.srp.enabled);
@@ -330,7 +330,7 @@ TEST_CASE("case loader: a complete numerical case in SI", "[io][case][numerical]
   CHECK(sc.srp_area == Approx(0.5).epsilon(1e-15));  // 5000 cm^2
   CHECK(sc.reflectivity_coefficient == 1.5);
   const force_settings& f = s.forces;
-  CHECK(f.gravity.model == "egm96");
+  CHECK(f.gravity.model == gravity_model_kind::egm96);
   CHECK(f.gravity.degree == 8);
   CHECK(f.gravity.order == 8);
   CHECK(f.drag.enabled);
@@ -357,7 +357,7 @@ TEST_CASE("case loader: numerical defaults, drag: true and srp: {shadow: cylindr
   CHECK(s.forces.srp.enabled);
   CHECK(s.forces.srp.shadow == shadow_model::cylindrical);
   CHECK_FALSE(s.forces.srp.moon_shadow);
-  CHECK(s.forces.gravity.model == "egm96");
+  CHECK(s.forces.gravity.model == gravity_model_kind::egm96);
   CHECK(s.forces.gravity.degree == 2);
   CHECK(s.forces.gravity.order == 0);
   CHECK(s.forces.third_bodies.empty());
@@ -407,7 +407,7 @@ TEST_CASE("case loader: other numerical forms", "[io][case][numerical]") {
   CHECK(std::count(s.defaults_applied.begin(), s.defaults_applied.end(), "forces.srp = false (default)") == 1);
   // point_mass: GM only, no degree or order (and none recorded as a default).
   s = load_case_text(numerical_case("forces: {gravity: {model: point_mass}, srp: false}\n"), "x.yaml");
-  CHECK(s.forces.gravity.model == "point_mass");
+  CHECK(s.forces.gravity.model == gravity_model_kind::point_mass);
   CHECK(s.forces.gravity.degree == 0);
   CHECK_FALSE(s.forces.srp.enabled);
   for (const std::string& d : s.defaults_applied) CHECK_THAT(d, !Contains("forces.gravity.degree"));

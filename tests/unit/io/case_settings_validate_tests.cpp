@@ -167,7 +167,7 @@ case_settings numerical_case() {
 TEST_CASE("validate: a valid numerical case passes", "[io][validate][numerical]") {
   case_settings s = numerical_case();
   CHECK_NOTHROW(s.validate());
-  s.forces.gravity = {"jgm3", 70, 70};
+  s.forces.gravity = {gravity_model_kind::jgm3, 70, 70};
   s.forces.drag.enabled = true;
   s.environment.atmosphere.model = atmosphere_kind::simple_exponential;
   s.environment.atmosphere.rho0 = 3.614e-13;
@@ -180,7 +180,7 @@ TEST_CASE("validate: a valid numerical case passes", "[io][validate][numerical]"
   s.propagation.equations = equations_form::cowell;
   s.propagation.position_tolerance = 1e3;  // the largest allowed
   CHECK_NOTHROW(s.validate());
-  s.forces.gravity = {"point_mass", 5, 9};  // degree and order unused for GM only
+  s.forces.gravity = {gravity_model_kind::point_mass, 5, 9};  // degree and order unused for GM only
   CHECK_NOTHROW(s.validate());
 }
 
@@ -215,18 +215,18 @@ TEST_CASE("validate: numerical values out of range", "[io][validate][numerical]"
 
 TEST_CASE("validate: force names and gravity degree and order", "[io][validate][numerical]") {
   case_settings s = numerical_case();
-  s.forces.gravity.model = "egm2008";
-  CHECK(error_of(s) == "<input>: forces.gravity.model: value 'egm2008' is not a known gravity model: expected "
-                       "point_mass, zonal, egm96 or jgm3");
-  s.forces.gravity = {"zonal", 7, 0};
+  CHECK_THROWS_WITH(gravity_model_names.parse("egm2008", "forces.gravity.model"),
+                    "forces.gravity.model: value 'egm2008' is not a known gravity model: expected one of point_mass, "
+                    "zonal, egm96, jgm3");
+  s.forces.gravity = {gravity_model_kind::zonal, 7, 0};
   CHECK(error_of(s) == "<input>: forces.gravity.degree: value 7 is out of range for model zonal: expected an integer "
                        "in [2, 6] for model zonal");
-  s.forces.gravity = {"egm96", 121, 0};
+  s.forces.gravity = {gravity_model_kind::egm96, 121, 0};
   CHECK_THAT(error_of(s), Contains("value 121 is out of range for model egm96: expected an integer in [2, 120]"));
-  s.forces.gravity = {"egm96", 8, 9};
+  s.forces.gravity = {gravity_model_kind::egm96, 8, 9};
   CHECK(error_of(s) == "<input>: forces.gravity.order: value 9 is greater than the degree (8): expected an integer in "
                        "[0, 8] (0 <= order <= degree)");
-  s.forces.gravity = {"zonal", 4, 1};
+  s.forces.gravity = {gravity_model_kind::zonal, 4, 1};
   CHECK_THAT(error_of(s), Contains("forces.gravity.order: value 1 is out of range: expected 0 for model zonal"));
   s = numerical_case();
   CHECK_THROWS_WITH(atmosphere_kind_names.parse("jacchia71", "environment.atmosphere"),
