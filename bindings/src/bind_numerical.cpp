@@ -61,7 +61,7 @@ event_settings event_settings_from(const py::handle& item) {
     return event_settings::crossing(*kind);
   }
   const py::tuple t = item.cast<py::tuple>();
-  if (t.size() == 2 && t[0].cast<std::string>() == "altitude") return event_settings::altitude_crossing(t[1].cast<double>());
+  if (t.size() == 2 && event_kind_names.find(t[0].cast<std::string>()) == event_kind::altitude) return event_settings::altitude_crossing(t[1].cast<double>());
   throw invalid_input("event tuple: expected ('altitude', metres)");
 }
 

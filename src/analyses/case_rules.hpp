@@ -175,8 +175,6 @@ inline std::string order_expected(const gravity_model_rule& r, int degree) {
   return "an integer in [0, " + std::to_string(degree) + "] (0 <= order <= degree)";
 }
 
-/// Named ephemerides (forces.ephemeris; else {file: <path>}).
-inline constexpr std::array<std::string_view, 2> ephemerides{"de421", "analytic"};
 // The environment analyses (atomic_oxygen, meteoroids, debris, impacts).
 inline constexpr value_range erosion_depth{0.0, true, infinity, false, 1e-2, "cm", "a depth > 0, e.g. 3.79e-3 cm"};
 inline constexpr value_range meteoroid_mass{0.0, true, infinity, false, 1e-3, "g", "a mass > 0, e.g. 1e-5 g"};

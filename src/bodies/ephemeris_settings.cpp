@@ -5,9 +5,8 @@ namespace satforge {
 
 ephemeris_settings ephemeris_from_text(const std::string& text) {
   ephemeris_settings s;
-  if (text == "de421") return s;
-  if (text == "analytic") {
-    s.source = ephemeris_source::analytic;
+  if (const auto named = named_ephemeris_names.find(text)) {
+    s.source = *named;
     return s;
   }
   s.source = ephemeris_source::file;

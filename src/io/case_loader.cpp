@@ -777,17 +777,21 @@ class case_reader {
       g.where = v->location();
     }
     const auto file = entry(m, "file");
-    if (auto model = entry(m, "model")) {
-      if (file) {
-        file->fail("value '" + file->written() + "' is given together with model (at " + model->position() + ")",
-                   "either model (a shipped field) or file (an ICGEM .gfc file)");
-      }
-      g.model = read_choice(*model, gravity_model_names);
-    } else if (file) {
+    const auto model = entry(m, "model");
+    if (model) g.model = read_choice(*model, gravity_model_names);
+    if (model && file && g.model != gravity_model_kind::file) {
+      file->fail("value '" + file->written() + "' is given together with model " + model->written() + " (at " +
+                     model->position() + ")",
+                 "either model (a shipped field) or file (an ICGEM .gfc file; model file or no model)");
+    }
+    if (model && !file && g.model == gravity_model_kind::file) {
+      model->fail("value 'file' is given without forces.gravity.file", "file: <path of an ICGEM .gfc file>");
+    }
+    if (file) {
       // An ICGEM file, relative to the case file's folder; validate() reads its header.
       g.model = gravity_model_kind::file;
       g.file = case_relative(file->as_nonempty_text("the path of an ICGEM .gfc gravity-field file"));
-    } else {
+    } else if (!model) {
       note_default(key + ".model", std::string(to_string(defaults.model)));
     }
     const rules::gravity_model_rule& rule = rules::find_gravity_model(g.model);
@@ -1167,8 +1171,10 @@ class case_reader {
     }
     e.where = v->location();
     if (!v->node().IsMap()) {
-      const std::string name = read_name(*v, to_vector(rules::ephemerides), "a known ephemeris");
-      e.source = name == "analytic" ? ephemeris_source::analytic : ephemeris_source::de421;
+      const std::string text = v->as_text(expected);
+      const auto named = named_ephemeris_names.find(text);
+      if (!named) v->fail(named_ephemeris_names.unknown(text), expected);
+      e.source = *named;
       return;
     }
     const yaml_map m = v->as_map({"file"}, expected);

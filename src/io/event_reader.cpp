@@ -78,6 +78,15 @@ manoeuvre_event_settings read_manoeuvre(const yaml_value& v) {
   return s;
 }
 
+/// The forms of a map entry of propagation.events: the key that says what the event is.
+enum class event_form { event, altitude, date, at, manoeuvre };
+constexpr name_table<event_form, 5> event_form_names{{{{event_form::event, "event"},
+                                                      {event_form::altitude, "altitude"},
+                                                      {event_form::date, "date"},
+                                                      {event_form::at, "at"},
+                                                      {event_form::manoeuvre, "manoeuvre"}}},
+                                                    "an event form"};
+
 event_settings read_event(const yaml_value& item) {
   const std::string forms = "an event name (" + join_names(crossing_names()) +
                             ") or a map with one of event, altitude, date, at, manoeuvre (and direction, stop, name)";
@@ -88,23 +97,25 @@ event_settings read_event(const yaml_value& item) {
   }
   const yaml_map m = item.as_map({"event", "altitude", "date", "at", "manoeuvre", "direction", "stop", "name"}, forms);
   std::optional<yaml_value> form;
-  std::string form_name;
-  for (std::string_view name : {"event", "altitude", "date", "at", "manoeuvre"}) {
+  event_form form_kind = event_form::event;
+  for (const auto& [kind, name] : event_form_names.entries) {
     if (auto given = m.find(name)) {
       if (form) given->fail("a second event (" + form->key() + " is given at " + form->position() + ")", forms);
       form = given;
-      form_name = name;
+      form_kind = kind;
     }
   }
   if (!form) item.fail("no event is given", "one of event, altitude, date, at or manoeuvre in the map");
   event_settings e;
-  if (form_name == "event") e = read_crossing(*form);
-  if (form_name == "altitude") {
-    e.event = altitude_event_settings{form->as_quantity(dimension::length, "km", rules::any_length)};
+  switch (form_kind) {
+    case event_form::event: e = read_crossing(*form); break;
+    case event_form::altitude:
+      e.event = altitude_event_settings{form->as_quantity(dimension::length, "km", rules::any_length)};
+      break;
+    case event_form::date: e.event = date_event_settings{event_time{read_epoch(*form), 0.0}}; break;
+    case event_form::at: e.event = date_event_settings{read_instant(*form)}; break;
+    case event_form::manoeuvre: e.event = read_manoeuvre(*form); break;
   }
-  if (form_name == "date") e.event = date_event_settings{event_time{read_epoch(*form), 0.0}};
-  if (form_name == "at") e.event = date_event_settings{read_instant(*form)};
-  if (form_name == "manoeuvre") e.event = read_manoeuvre(*form);
   if (auto d = m.find("direction")) e.direction = read_choice(*d, event_direction_names);
   if (auto s = m.find("stop")) e.stop = s->as_bool();
   if (auto n = m.find("name")) e.name = n->as_nonempty_text("a name for the report, e.g. re-entry");

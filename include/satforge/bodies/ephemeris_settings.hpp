@@ -7,6 +7,7 @@
 #include <string>
 
 #include "satforge/core/input_location.hpp"
+#include "satforge/core/name_table.hpp"
 
 namespace satforge {
 
@@ -19,6 +20,10 @@ enum class ephemeris_source {
   /// EMB->SSB, Earth->EMB, Moon->EMB); for instance a DE440 extract written by tools/trim_spk.py.
   file,
 };
+
+/// The ephemerides named by a word (forces.ephemeris, Python's ephemeris=); a file is given by path.
+inline constexpr name_table<ephemeris_source, 2> named_ephemeris_names{
+    {{{ephemeris_source::de421, "de421"}, {ephemeris_source::analytic, "analytic"}}}, "a known ephemeris"};
 
 /// The ephemeris of a propagation.
 struct ephemeris_settings {

@@ -110,8 +110,9 @@ TEST_CASE("case loader: forces.ephemeris", "[io][case][constants][ephemeris]") {
 
 TEST_CASE("case loader errors: forces.ephemeris", "[io][case][constants][ephemeris][errors]") {
   CHECK(error_of(numerical_case("forces: {ephemeris: de440}\n")) ==
-        "x.yaml:6:21: forces.ephemeris: value 'de440' is not a known ephemeris (did you mean 'de421'?): expected one of "
-        "de421, analytic");
+        "x.yaml:6:21: forces.ephemeris: value 'de440' is not a known ephemeris (did you mean 'de421'?): expected "
+        "de421 (the shipped DE421 extract, 2000-2050), analytic, or {file: <path>} (a JPL SPK file in the shipped "
+        "format, e.g. a DE440 extract)");
   CHECK_THAT(error_of(numerical_case("forces: {ephemeris: {path: x.bsp}}\n")),
              StartsWith("x.yaml:6:22: forces.ephemeris.path: unknown key 'path'"));
   CHECK_THAT(error_of(numerical_case("forces: {ephemeris: {}}\n")), Contains("missing required key 'file'"));

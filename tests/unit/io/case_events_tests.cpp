@@ -156,7 +156,11 @@ TEST_CASE("case loader: forces.gravity.file relative to the case, checked agains
                       folder + "missing.gfc: cannot open the ICGEM gravity-field file): expected the path of a "
                       "readable ICGEM .gfc file"));
   CHECK_THAT(error_in_folder("{file: x.gfc, model: egm96}"),
-             Contains("x.yaml:7:19: forces.gravity.file: value 'x.gfc' is given together with model (at "));
+             Contains("x.yaml:7:19: forces.gravity.file: value 'x.gfc' is given together with model egm96 (at "));
+  CHECK_THAT(error_in_folder("{model: file}"),
+             Contains("x.yaml:7:20: forces.gravity.model: value 'file' is given without forces.gravity.file"));
+  CHECK_THAT(error_in_folder("{model: file, file: missing.gfc}"), Contains("forces.gravity.file: value '") &&
+                                                                      Contains("missing.gfc' cannot be read"));
   CHECK_THAT(error_in_folder("{file: ../gravity/README.md}"), Contains("forces.gravity.file: value '") &&
                                                                   Contains("no end_of_head line"));
 }

@@ -451,7 +451,7 @@ TEST_CASE("case loader errors: forces, names with suggestions", "[io][case][nume
         "srp, third_body, relativity, ephemeris");
   CHECK(error_of(numerical_case("forces:\n  gravity: {model: egm69, degree: 8}\n")) ==
         "x.yaml:7:20: forces.gravity.model: value 'egm69' is not a known gravity model (did you mean 'egm96'?): "
-        "expected one of point_mass, zonal, egm96, jgm3");
+        "expected one of point_mass, zonal, egm96, jgm3, file");
   CHECK_THAT(error_of(numerical_case("forces: {srp: {shadow: conic}}\n")),
              StartsWith("x.yaml:6:24: forces.srp.shadow: value 'conic' is not a known shadow model (did you mean "
                         "'conical'?): expected one of none, cylindrical, conical"));

@@ -217,7 +217,7 @@ TEST_CASE("validate: force names and gravity degree and order", "[io][validate][
   case_settings s = numerical_case();
   CHECK_THROWS_WITH(gravity_model_names.parse("egm2008", "forces.gravity.model"),
                     "forces.gravity.model: value 'egm2008' is not a known gravity model: expected one of point_mass, "
-                    "zonal, egm96, jgm3");
+                    "zonal, egm96, jgm3, file");
   s.forces.gravity = {gravity_model_kind::zonal, 7, 0};
   CHECK(error_of(s) == "<input>: forces.gravity.degree: value 7 is out of range for model zonal: expected an integer "
                        "in [2, 6] for model zonal");
