@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "settings_class.hpp"
 #include "space_weather_source.hpp"
 #include "satforge/atmosphere/atmosphere_factory.hpp"
 #include "satforge/atmosphere/nrlmsise00_indices.hpp"
@@ -102,7 +103,7 @@ shared_atmosphere cached_atmosphere(const atmosphere_settings& settings,
                         " is given for jb2008, which reads SOLFSMY.TXT and DTCFILE.TXT: expected SpaceWeather.jb2008(), "
                         "SpaceWeather.jb2008(solfsmy, dtcfile), SpaceWeather.jb2008_constant(Jb2008Indices) or None");
   }
-  shared_atmosphere model = space_weather ? make_atmosphere(settings, space_weather->settings, space_weather->provider)
+  shared_atmosphere model = space_weather ? make_atmosphere(settings, space_weather->settings, space_weather->provider())
                                           : make_atmosphere(settings);
   models.emplace(key, entry{space_weather, model});
   return model;
@@ -174,7 +175,7 @@ void run_msis(const msis_request& r, std::size_t n, double* const* out) {
       if (it == prepared.end()) {
         nrlmsise00_conditions c = r.constant;
         if (r.space_weather) {
-          c = nrlmsise00_conditions_at(*r.space_weather->provider, r.start + r.seconds[i]);
+          c = nrlmsise00_conditions_at(*r.space_weather->provider(), r.start + r.seconds[i]);
           c.use_ap_history = r.history;
         } else {
           c.day_of_year = day.day_of_year;
@@ -380,16 +381,17 @@ the static methods; a file is read once, when the source is made.)doc")
       py::arg("altitude"));
 
   // Registered before _density so that its signature (and the type stubs) name AtmosphereSettings.
-  py::class_<atmosphere_settings>(m, "AtmosphereSettings", "An atmosphere model and its parameters (a case's environment).")
-      .def(py::init<>())
-      .def_property(
-          "model", [](const atmosphere_settings& s) { return std::string(to_string(s.model)); },
-          [](atmosphere_settings& s, const std::string& name) { s.model = atmosphere_kind_names.parse(name, "atmosphere"); },
-          "The model's name, one of model_names.")
-      .def_readwrite("rho0", &atmosphere_settings::rho0)
-      .def_readwrite("h0", &atmosphere_settings::h0)
-      .def_readwrite("scale_height", &atmosphere_settings::scale_height)
-      .def_readwrite("harris_priester_exponent", &atmosphere_settings::harris_priester_exponent);
+  settings_class<atmosphere_settings>(m, "AtmosphereSettings", R"doc(An atmosphere model and its parameters, as a case
+file's environment.atmosphere: model (one of model_names), rho0 [kg/m^3], h0 [m] and scale_height
+[m] of simple_exponential, harris_priester_exponent (cos^n, default 4).)doc")
+      .choice("model", &atmosphere_settings::model, atmosphere_kind_names, "The model's name, one of model_names.",
+              "atmosphere")
+      .value("rho0", &atmosphere_settings::rho0, "simple_exponential: density at h0 [kg/m^3].")
+      .value("h0", &atmosphere_settings::h0, "simple_exponential: reference height [m].")
+      .value("scale_height", &atmosphere_settings::scale_height, "simple_exponential: [m].")
+      .value("harris_priester_exponent", &atmosphere_settings::harris_priester_exponent,
+             "harris_priester: the cosine exponent n.")
+      .finish(true);
 
   m.def(
       "_density",

@@ -95,6 +95,11 @@ void register_exceptions(py::module_& m) {
 }
 
 void bind_cases(py::module_& m) {
+  m.def("load_case", &load_case_file, py::arg("path"),
+        "Loads a case file into a CaseSettings (its forces, spacecraft, environment and propagation as the\n"
+        "settings classes propagate_numerical takes) without running it; InvalidInputError as validate_case.");
+  m.def("load_case_text", &load_case_text, py::arg("yaml_text"), py::arg("name") = "<python>",
+        "Loads a case given as YAML text (see load_case).");
   m.def(
       "validate_case",
       [](const std::string& path) {
@@ -132,6 +137,19 @@ void bind_cases(py::module_& m) {
       },
       py::arg("yaml_text"), py::arg("name") = "<python>",
       "Runs a case given as YAML text (see run_case).");
+  m.def(
+      "run_case_settings",
+      [](const case_settings& settings) {
+        report rep;
+        {
+          py::gil_scoped_release release;
+          rep = run_case(settings);
+        }
+        return report_to_python(rep);
+      },
+      py::arg("case"),
+      "Runs a loaded (and possibly changed) CaseSettings and returns its report (see run_case); the\n"
+      "settings are checked as a case file's (InvalidInputError).");
   m.def(
       "render_case_report",
       [](const std::string& path, const std::string& format) {

@@ -1,35 +1,27 @@
 /// @file bind_numerical.cpp  Numerical orbit propagation for satforge._core: numpy in, numpy
 /// out, the GIL released while integrating (and taken back only inside Python event functions).
+/// The settings (ForceSettings, SpacecraftSettings, EnvironmentSettings, PropagationSettings,
+/// bind_settings.cpp) go to the one C++ call that the case propagator also makes
+/// (make_numerical_setup); the flat keyword arguments only replace fields of those settings.
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+#include <utility>
+
 #include "bindings.hpp"
+#include "numpy_arrays.hpp"
 #include "space_weather_source.hpp"
+#include "satforge/analyses/numerical_setup.hpp"
 #include "satforge/core/data_directory.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/name_table.hpp"
-#include "satforge/forces/force_factory.hpp"
 #include "satforge/propagation/event_factory.hpp"
+#include "satforge/propagation/orbit_events.hpp"
 
 namespace satforge::python {
 namespace {
-
-cartesian_state state_from(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
-  if (a.ndim() != 1 || a.shape(0) != 6) throw invalid_input("state: expected a (6,) array [m, m/s]");
-  const double* d = a.data();
-  return {vec3(d[0], d[1], d[2]), vec3(d[3], d[4], d[5])};
-}
-
-py::array_t<double> to_array(const cartesian_state& s) {
-  py::array_t<double> out(6);
-  double* d = out.mutable_data();
-  for (int i = 0; i < 3; ++i) {
-    d[i] = s.r[i];
-    d[3 + i] = s.v[i];
-  }
-  return out;
-}
 
 /// A user event from Python: {"g": g(t_tai_seconds, state) -> float, "direction": ..., "stop":
 /// bool, "name": str} (the g callable is called with the GIL taken).
@@ -42,7 +34,7 @@ orbit_event user_event(const py::dict& d) {
   auto g = std::make_shared<py::object>(d["g"]);
   e.g = [g](const epoch& t, const cartesian_state& s, double) {
     py::gil_scoped_acquire acquire;
-    return (*g)(t.tai_seconds(), to_array(s)).cast<double>();
+    return (*g)(t.tai_seconds(), state_array(s)).cast<double>();
   };
   if (d.contains("stop") && d["stop"].cast<bool>()) e = stop_on(e);
   return e;
@@ -65,25 +57,166 @@ event_settings event_settings_from(const py::handle& item) {
   throw invalid_input("event tuple: expected ('altitude', metres)");
 }
 
-/// The detectors of Python `events` in order: settings through the event factory (checked as a
-/// case file's are, keys "events[i]"; eclipses with the force model's ephemeris and shadow radius),
-/// dicts with a 'g' callable as user events.
-std::vector<orbit_event> events_from(const py::list& events, const epoch& start, double duration, const eop_table& eop,
-                                     const force_settings& forces) {
-  std::vector<orbit_event> out;
+/// Python's `events`: the settings among them (names, ('altitude', m), EventSettings) with their
+/// keys "events[i]" (i: the position in the list, for messages), and the user events (dicts
+/// with a 'g' callable) in order.
+struct python_events {
+  std::vector<event_settings> settings;
+  std::vector<std::string> keys;
+  std::vector<orbit_event> user;
+};
+
+python_events events_from(const py::list& events) {
+  python_events out;
   for (std::size_t i = 0; i < events.size(); ++i) {
     const py::handle item = events[i];
     if (py::isinstance<py::dict>(item)) {
-      out.push_back(user_event(item.cast<py::dict>()));
+      out.user.push_back(user_event(item.cast<py::dict>()));
       continue;
     }
     if (!py::isinstance<event_settings>(item) && !py::isinstance<py::str>(item) && !py::isinstance<py::tuple>(item))
       throw invalid_input("event: expected a name, ('altitude', metres), an EventSettings or a dict with a 'g' callable");
-    const event_settings s = event_settings_from(item);
-    validate_event(s, "events[" + std::to_string(i) + "]", start, duration);
-    for (orbit_event& e : make_orbit_events({s}, start, eop, forces.ephemeris, forces.srp.earth_radius)) out.push_back(std::move(e));
+    out.settings.push_back(event_settings_from(item));
+    out.keys.push_back("events[" + std::to_string(i) + "]");
   }
   return out;
+}
+
+/// The flat keyword arguments of propagate_numerical: each one given (not None) replaces its
+/// field of the settings, parsed with the same name tables as the settings' attributes.
+struct numerical_keywords {
+  std::optional<std::string> gravity;
+  std::optional<int> degree, order;
+  std::optional<std::string> gravity_file;
+  std::optional<bool> drag;
+  std::optional<std::string> atmosphere;
+  std::optional<bool> srp;
+  std::optional<std::string> shadow;
+  std::optional<std::vector<std::string>> third_bodies;
+  std::optional<bool> relativity;
+  std::optional<double> mass, drag_area, drag_coefficient, srp_area, reflectivity_coefficient;
+  std::optional<std::string> equations;
+  std::optional<double> position_tolerance;
+  std::optional<std::string> eop;
+  std::shared_ptr<space_weather_source> space_weather;
+  std::optional<double> solar_pressure, shadow_earth_radius;
+  std::optional<std::string> ephemeris;
+};
+
+template <class T>
+void replace(T& field, const std::optional<T>& value) {
+  if (value) field = *value;
+}
+
+void apply_force_keywords(const numerical_keywords& k, force_settings& fs) {
+  gravity_settings& g = fs.gravity;
+  if (k.gravity) {
+    g.model = gravity_model_names.parse(*k.gravity, "gravity");
+    if (k.gravity_file && g.model != gravity_model_kind::file)
+      throw invalid_input("gravity '" + *k.gravity + "' and gravity_file '" + *k.gravity_file +
+                          "': expected one of them (gravity_file replaces the model)");
+    if (g.model != gravity_model_kind::file) g.file.clear();
+  }
+  if (k.gravity_file) {
+    g.model = gravity_model_kind::file;
+    g.file = *k.gravity_file;
+  }
+  replace(g.degree, k.degree);
+  replace(g.order, k.order);
+  replace(fs.drag.enabled, k.drag);
+  replace(fs.srp.enabled, k.srp);
+  if (k.shadow) fs.srp.shadow = shadow_model_names.parse(*k.shadow, "shadow");
+  replace(fs.srp.solar_pressure, k.solar_pressure);
+  replace(fs.srp.earth_radius, k.shadow_earth_radius);
+  if (k.third_bodies) {
+    fs.third_bodies.clear();
+    for (const std::string& body : *k.third_bodies) fs.third_bodies.push_back(third_body_names.parse(body, "third_bodies"));
+  }
+  replace(fs.relativity, k.relativity);
+  if (k.ephemeris) fs.ephemeris = ephemeris_from_text(*k.ephemeris);
+}
+
+void apply_keywords(const numerical_keywords& k, force_settings& fs, spacecraft_settings& sc, environment_settings& env,
+                    propagation_settings& p) {
+  apply_force_keywords(k, fs);
+  replace(sc.mass, k.mass);
+  replace(sc.drag_area, k.drag_area);
+  replace(sc.drag_coefficient, k.drag_coefficient);
+  replace(sc.srp_area, k.srp_area);
+  replace(sc.reflectivity_coefficient, k.reflectivity_coefficient);
+  if (k.atmosphere) env.atmosphere.model = atmosphere_kind_names.parse(*k.atmosphere, "atmosphere");
+  if (k.space_weather) env.space_weather = k.space_weather->settings;
+  if (k.equations) p.equations = equations_form_names.parse(*k.equations, "equations");
+  replace(p.position_tolerance, k.position_tolerance);
+  if (k.eop) p.eop = eop_settings::parse(*k.eop);
+}
+
+py::dict result_dict(const numerical_propagation_result& r, const std::vector<std::string>& force_model) {
+  py::array_t<double> states({static_cast<py::ssize_t>(r.times.size()), py::ssize_t{6}});
+  auto view = states.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < r.times.size(); ++k)
+    for (int i = 0; i < 3; ++i) {
+      view(k, i) = r.states_gcrf[k].r[i];
+      view(k, 3 + i) = r.states_gcrf[k].v[i];
+    }
+  py::list occurred;
+  for (const orbit_event_occurrence& e : r.events) {
+    py::dict d;
+    d["name"] = e.name;
+    d["t"] = e.t;
+    d["epoch"] = e.at;
+    d["increasing"] = e.increasing;
+    d["state"] = state_array(e.state_gcrf);
+    d["mass"] = e.mass;
+    occurred.append(d);
+  }
+  py::dict stats;
+  stats["steps"] = r.statistics.steps;
+  stats["rhs_evaluations"] = r.statistics.rhs_evaluations;
+  stats["error_test_failures"] = r.statistics.error_test_failures;
+  py::dict out;
+  out["times"] = py::array_t<double>(static_cast<py::ssize_t>(r.times.size()), r.times.data());
+  out["states"] = states;
+  out["masses"] = py::array_t<double>(static_cast<py::ssize_t>(r.masses.size()), r.masses.data());
+  out["events"] = occurred;
+  out["statistics"] = stats;
+  out["stopped_by_event"] = r.stopped_by_event;
+  out["final_time"] = r.final_time;
+  out["final_state"] = state_array(r.final_state_gcrf);
+  out["force_model"] = force_model;
+  return out;
+}
+
+/// The propagation of the settings (the keywords applied), with Python's events.
+py::dict propagate(const epoch& start, const input_array& state, const input_array& times, force_settings fs,
+                   spacecraft_settings sc, environment_settings env, propagation_settings p,
+                   const std::optional<py::list>& events, const numerical_keywords& k) {
+  apply_keywords(k, fs, sc, env, p);
+  std::vector<std::string> keys;
+  for (std::size_t i = 0; i < p.events.size(); ++i) keys.push_back("propagation.events[" + std::to_string(i) + "]");
+  python_events py_events;
+  if (events) {
+    py_events = events_from(*events);
+    p.events = py_events.settings;
+    keys = py_events.keys;
+  }
+  const eop_table eop = p.eop.load();
+  if (times.ndim() != 1) throw invalid_input("times: expected a 1-D array of seconds since the start");
+  const std::vector<double> grid(times.data(), times.data() + times.shape(0));
+  for (std::size_t i = 0; i < p.events.size(); ++i) validate_event(p.events[i], keys[i], start, grid.empty() ? 0.0 : grid.back());
+  // The ephemeris must cover the run when the force model uses the Sun or the Moon.
+  const auto span = grid.empty() ? std::nullopt : std::optional(std::make_pair(start + grid.front(), start + grid.back()));
+  // The setup and the detectors (which may hold Python callables) live outside the
+  // released-GIL block, so they are destroyed with the GIL held.
+  numerical_setup setup = make_numerical_setup(fs, sc, env, p, eop, start, span);
+  for (orbit_event& e : py_events.user) setup.events.push_back(std::move(e));
+  const cartesian_state s0 = state_of(state);
+  numerical_propagation_result r;
+  {
+    py::gil_scoped_release release;
+    r = setup.propagator->propagate(start, s0, sc.mass, grid, setup.events);
+  }
+  return result_dict(r, setup.force_model);
 }
 
 }  // namespace
@@ -91,113 +224,64 @@ std::vector<orbit_event> events_from(const py::list& events, const epoch& start,
 void bind_numerical(py::module_& m) {
   m.def(
       "propagate_numerical",
-      [](const epoch& start, const py::array_t<double, py::array::c_style | py::array::forcecast>& state,
-         const py::array_t<double, py::array::c_style | py::array::forcecast>& times, const std::string& gravity, int degree,
-         int order, const std::string& gravity_file, bool drag, const std::string& atmosphere, bool srp, const std::string& shadow,
-         const std::vector<std::string>& third_bodies, bool relativity, double mass, double drag_area,
-         double drag_coefficient, double srp_area, double reflectivity_coefficient, const std::string& equations,
-         double position_tolerance, const std::string& eop_choice, const py::list& events,
-         const std::shared_ptr<space_weather_source>& space_weather, double solar_pressure, double shadow_earth_radius,
-         const std::string& ephemeris) {
-        force_settings fs;
-        const gravity_model_kind gravity_model = gravity_model_names.parse(gravity, "gravity");
-        if (!gravity_file.empty() && gravity_model != gravity_model_kind::egm96)
-          throw invalid_input("gravity '" + gravity + "' and gravity_file '" + gravity_file +
-                              "': expected one of them (gravity_file replaces the model)");
-        fs.gravity = gravity_file.empty() ? gravity_settings{gravity_model, degree, order}
-                                          : gravity_settings{gravity_model_kind::file, degree, order, gravity_file};
-        fs.drag.enabled = drag;
-        fs.srp.enabled = srp;
-        fs.srp.shadow = shadow_model_names.parse(shadow, "shadow");
-        fs.srp.solar_pressure = solar_pressure;
-        fs.srp.earth_radius = shadow_earth_radius;
-        for (const std::string& body : third_bodies) fs.third_bodies.push_back(third_body_names.parse(body, "third_bodies"));
-        fs.relativity = relativity;
-        fs.ephemeris = ephemeris_from_text(ephemeris);
-        spacecraft_settings sc{mass, drag_area, drag_coefficient, srp_area, reflectivity_coefficient};
-        atmosphere_settings air;
-        air.model = atmosphere_kind_names.parse(atmosphere, "atmosphere");
-        const built_force_model model =
-            make_force_model(fs, sc, air, space_weather ? space_weather->settings : space_weather_settings{});
-        numerical_propagator_settings ns;
-        ns.form = equations_form_names.parse(equations, "equations");
-        ns.position_tolerance = position_tolerance;
-        ns.central_gm = model.central_gm;
-        const eop_table eop = eop_settings::parse(eop_choice).load();
-        if (times.ndim() != 1) throw invalid_input("times: expected a 1-D array of seconds since the start");
-        const std::vector<double> grid(times.data(), times.data() + times.shape(0));
-        const std::vector<orbit_event> detectors = events_from(events, start, grid.empty() ? 0.0 : grid.back(), eop, fs);
-        // The ephemeris must cover the run when the force model uses the Sun or the Moon.
-        const environment_provider env =
-            grid.empty() ? make_environment(eop, fs.ephemeris)
-                         : make_environment(eop, fs.ephemeris, model.forces.requirements(), start + grid.front(), start + grid.back());
-        const cartesian_state s0 = state_from(state);
-        // The propagator and the detectors (which may hold Python callables) live outside the
-        // released-GIL block, so they are destroyed with the GIL held.
-        numerical_propagator<force_model_set> propagator(model.forces, ns, env);
-        numerical_propagation_result r;
-        {
-          py::gil_scoped_release release;
-          r = propagator.propagate(start, s0, mass, grid, detectors);
-        }
-        py::array_t<double> states({static_cast<py::ssize_t>(r.times.size()), py::ssize_t{6}});
-        auto view = states.mutable_unchecked<2>();
-        for (std::size_t k = 0; k < r.times.size(); ++k)
-          for (int i = 0; i < 3; ++i) {
-            view(k, i) = r.states_gcrf[k].r[i];
-            view(k, 3 + i) = r.states_gcrf[k].v[i];
-          }
-        py::list occurred;
-        for (const orbit_event_occurrence& e : r.events) {
-          py::dict d;
-          d["name"] = e.name;
-          d["t"] = e.t;
-          d["epoch"] = e.at;
-          d["increasing"] = e.increasing;
-          d["state"] = to_array(e.state_gcrf);
-          d["mass"] = e.mass;
-          occurred.append(d);
-        }
-        py::dict stats;
-        stats["steps"] = r.statistics.steps;
-        stats["rhs_evaluations"] = r.statistics.rhs_evaluations;
-        stats["error_test_failures"] = r.statistics.error_test_failures;
-        py::dict out;
-        out["times"] = py::array_t<double>(static_cast<py::ssize_t>(r.times.size()), r.times.data());
-        out["states"] = states;
-        out["masses"] = py::array_t<double>(static_cast<py::ssize_t>(r.masses.size()), r.masses.data());
-        out["events"] = occurred;
-        out["statistics"] = stats;
-        out["stopped_by_event"] = r.stopped_by_event;
-        out["final_time"] = r.final_time;
-        out["final_state"] = to_array(r.final_state_gcrf);
-        out["force_model"] = model.description;
-        return out;
+      [](const epoch& start, const input_array& state, const input_array& times, const std::optional<force_settings>& forces,
+         const std::optional<spacecraft_settings>& spacecraft, const std::optional<environment_settings>& environment,
+         const std::optional<propagation_settings>& propagation, const std::optional<py::list>& events,
+         const std::optional<std::string>& gravity, std::optional<int> degree, std::optional<int> order,
+         const std::optional<std::string>& gravity_file, std::optional<bool> drag, const std::optional<std::string>& atmosphere,
+         std::optional<bool> srp, const std::optional<std::string>& shadow,
+         const std::optional<std::vector<std::string>>& third_bodies, std::optional<bool> relativity,
+         std::optional<double> mass, std::optional<double> drag_area, std::optional<double> drag_coefficient,
+         std::optional<double> srp_area, std::optional<double> reflectivity_coefficient,
+         const std::optional<std::string>& equations, std::optional<double> position_tolerance,
+         const std::optional<std::string>& eop, const std::shared_ptr<space_weather_source>& space_weather,
+         std::optional<double> solar_pressure, std::optional<double> shadow_earth_radius,
+         const std::optional<std::string>& ephemeris) {
+        const numerical_keywords k{gravity,  degree,    order,    gravity_file,     drag,
+                                   atmosphere, srp,     shadow,   third_bodies,     relativity,
+                                   mass,     drag_area, drag_coefficient, srp_area, reflectivity_coefficient,
+                                   equations, position_tolerance, eop, space_weather, solar_pressure,
+                                   shadow_earth_radius, ephemeris};
+        return propagate(start, state, times, forces.value_or(force_settings{}), spacecraft.value_or(spacecraft_settings{}),
+                         environment.value_or(environment_settings{}), propagation.value_or(propagation_settings{}), events,
+                         k);
       },
-      py::arg("start"), py::arg("state"), py::arg("times"), py::kw_only(), py::arg("gravity") = "egm96",
-      py::arg("degree") = 2, py::arg("order") = 0, py::arg("gravity_file") = "", py::arg("drag") = false, py::arg("atmosphere") = "exponential",
-      py::arg("srp") = false, py::arg("shadow") = "conical", py::arg("third_bodies") = std::vector<std::string>{},
-      py::arg("relativity") = false, py::arg("mass") = 100.0, py::arg("drag_area") = 1.0,
-      py::arg("drag_coefficient") = 2.2, py::arg("srp_area") = 1.0, py::arg("reflectivity_coefficient") = 1.3,
-      py::arg("equations") = "equinoctial", py::arg("position_tolerance") = 1e-5, py::arg("eop") = "default",
-      py::arg("events") = py::list(), py::arg("space_weather") = nullptr,
-      py::arg("solar_pressure") = constants::solar_pressure_1au, py::arg("shadow_earth_radius") = constants::earth_radius,
-      py::arg("ephemeris") = "de421",
+      py::arg("start"), py::arg("state"), py::arg("times"), py::kw_only(), py::arg("forces") = py::none(),
+      py::arg("spacecraft") = py::none(), py::arg("environment") = py::none(), py::arg("propagation") = py::none(),
+      py::arg("events") = py::none(), py::arg("gravity") = py::none(), py::arg("degree") = py::none(),
+      py::arg("order") = py::none(), py::arg("gravity_file") = py::none(), py::arg("drag") = py::none(),
+      py::arg("atmosphere") = py::none(), py::arg("srp") = py::none(), py::arg("shadow") = py::none(),
+      py::arg("third_bodies") = py::none(), py::arg("relativity") = py::none(), py::arg("mass") = py::none(),
+      py::arg("drag_area") = py::none(), py::arg("drag_coefficient") = py::none(), py::arg("srp_area") = py::none(),
+      py::arg("reflectivity_coefficient") = py::none(), py::arg("equations") = py::none(),
+      py::arg("position_tolerance") = py::none(), py::arg("eop") = py::none(), py::arg("space_weather") = py::none(),
+      py::arg("solar_pressure") = py::none(), py::arg("shadow_earth_radius") = py::none(),
+      py::arg("ephemeris") = py::none(),
       "Numerical orbit propagation (CVODE Adams) from `start` (Epoch) and a GCRF state (6,) [m, m/s] over\n"
-      "`times` (N,) [s since start, increasing]. Forces: gravity 'point_mass' | 'zonal' (degree 2..6) |\n"
-      "'egm96' | 'jgm3' to degree/order, or the ICGEM .gfc file `gravity_file` to degree/order; drag (atmosphere: one of satforge.atmosphere.model_names, its\n"
-      "indices from `space_weather`, a satforge.atmosphere.SpaceWeather, default the shipped file);\n"
-      "srp (shadow 'none' |\n"
-      "'cylindrical' | 'conical'; solar_pressure at 1 au [N/m^2], default 1361 W/m^2 / c; shadow_earth_radius [m],\n"
-      "default 6378136.3, also that of the umbra/penumbra events); third_bodies ['sun', 'moon']; relativity;\n"
-      "ephemeris of the Sun and Moon (third bodies, SRP, Harris-Priester drag, eclipse events): 'de421' (the\n"
-      "shipped extract, 2000-2050), 'analytic' or the path of a JPL SPK file (e.g. a DE440 extract). Events: names\n"
-      "'ascending_node', 'descending_node', 'node', 'periapsis', 'apoapsis', 'apsis', 'umbra', 'penumbra',\n"
-      "('altitude', metres), EventSettings (heights, dates, manoeuvres, with direction and stop, checked\n"
-      "as a case file's), or {'g': g(t_tai_seconds, state) -> float, 'direction': 'increasing' |\n"
-      "'decreasing' | 'both', 'stop': bool, 'name': str}. Returns a dict: times, states (N, 6), masses,\n"
-      "events [{name, t, epoch, increasing, state, mass}], statistics, stopped_by_event, final_time,\n"
-      "final_state, force_model (a description per term). The GIL is released while integrating.");
+      "`times` (N,) [s since start, increasing], with the settings a case file gives: forces (a ForceSettings),\n"
+      "spacecraft (a SpacecraftSettings), environment (an EnvironmentSettings: atmosphere and space weather)\n"
+      "and propagation (a PropagationSettings: its equations, position_tolerance, eop and events; its\n"
+      "propagator, duration and step are not read), each default-constructed when not given. The case\n"
+      "propagator makes the same call: the same settings give the same states.\n"
+      "Every further keyword given (not None) replaces one field of those settings:\n"
+      "forces: gravity 'point_mass' | 'zonal' (degree 2..6) | 'egm96' | 'jgm3' (default egm96) to degree/order\n"
+      "(default 2/0), or the ICGEM .gfc file `gravity_file` to degree/order; drag (default False); srp (default\n"
+      "False; shadow 'none' | 'cylindrical' | 'conical' (default); solar_pressure at 1 au [N/m^2], default\n"
+      "1361 W/m^2 / c; shadow_earth_radius [m], default 6378136.3, also that of the umbra/penumbra events);\n"
+      "third_bodies ['sun', 'moon']; relativity; ephemeris of the Sun and Moon (third bodies, SRP,\n"
+      "Harris-Priester drag, eclipse events): 'de421' (default, the shipped extract, 2000-2050), 'analytic' or\n"
+      "the path of a JPL SPK file (e.g. a DE440 extract). spacecraft: mass [kg] (default 100), drag_area [m^2]\n"
+      "(1), drag_coefficient (2.2), srp_area [m^2] (1), reflectivity_coefficient (1.3). environment:\n"
+      "atmosphere (one of satforge.atmosphere.model_names, default exponential), space_weather (a\n"
+      "satforge.atmosphere.SpaceWeather, default the shipped file). propagation: equations 'equinoctial'\n"
+      "(default) | 'cowell' | 'encke', position_tolerance [m] (default 1e-5), eop 'default' | 'none' | a file,\n"
+      "and events, which replace the propagation's: names 'ascending_node', 'descending_node', 'node',\n"
+      "'periapsis', 'apoapsis', 'apsis', 'umbra', 'penumbra', ('altitude', metres), EventSettings (heights,\n"
+      "dates, manoeuvres, with direction and stop, checked as a case file's), or {'g': g(t_tai_seconds,\n"
+      "state) -> float, 'direction': 'increasing' | 'decreasing' | 'both', 'stop': bool, 'name': str}.\n"
+      "Returns a dict: times, states (N, 6), masses, events [{name, t, epoch, increasing, state, mass}],\n"
+      "statistics, stopped_by_event, final_time, final_state, force_model (a description per term). The GIL\n"
+      "is released while integrating.");
 }
 
 }  // namespace satforge::python

@@ -11,6 +11,7 @@ void bind_elements(py::module_& m);        ///< element conversions, anomalies (
 void bind_propagation(py::module_& m);     ///< Kepler propagator (bind_propagation.cpp)
 void bind_bodies(py::module_& m);          ///< Sun/Moon ephemerides, shadow (bind_bodies.cpp)
 void bind_events(py::module_& m);          ///< orbit-event settings (bind_events.cpp)
+void bind_settings(py::module_& m);        ///< force, spacecraft, environment, propagation, case settings (bind_settings.cpp)
 void bind_numerical(py::module_& m);       ///< numerical propagation (bind_numerical.cpp)
 void bind_environment(py::module_& m);     ///< meteoroid/debris flux, impacts, atomic oxygen (bind_environment.cpp)
 void bind_cases(py::module_& m);           ///< case loading and running (bind_cases.cpp)

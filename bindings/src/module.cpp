@@ -14,10 +14,11 @@ PYBIND11_MODULE(_core, m) {
   satforge::python::bind_propagation(m);
   satforge::python::bind_bodies(m);
   // JB2008 indices, then the atmospheres and space-weather sources, then what takes them as
-  // arguments (numerical propagation): registered types name themselves in later signatures.
+  // arguments (the settings classes, numerical propagation, case settings): registered types name themselves in later signatures.
   satforge::python::bind_jb2008(m);
   satforge::python::bind_atmosphere(m);
   satforge::python::bind_events(m);
+  satforge::python::bind_settings(m);
   satforge::python::bind_numerical(m);
   satforge::python::bind_environment(m);
   satforge::python::bind_cases(m);

@@ -3,13 +3,12 @@
 #include "satforge/analyses/case_propagator.hpp"
 
 #include "satforge/analyses/initial_state.hpp"
+#include "satforge/analyses/numerical_setup.hpp"
 #include "satforge/atmosphere/atmosphere_factory.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
 #include "satforge/elements/keplerian.hpp"
-#include "satforge/forces/force_factory.hpp"
 #include "satforge/meanelements/mean_motion.hpp"
-#include "satforge/propagation/event_factory.hpp"
 #include "satforge/propagation/j2_secular_propagator.hpp"
 #include "satforge/propagation/kepler_propagator.hpp"
 #include "satforge/propagation/sgp4.hpp"
@@ -167,15 +166,11 @@ class numerical_case_propagator final : public case_propagator {
   numerical_case_propagator(const case_settings& c, const eop_table& eop) : m_start(c.start), m_mass(c.spacecraft.mass) {
     check_space_weather_coverage(c);
     m_initial = initial_state_gcrf(c.orbit, c.start);
-    built_force_model model = make_force_model(c.forces, c.spacecraft, c.environment.atmosphere, c.environment.space_weather);
-    numerical_propagator_settings ns;
-    ns.form = c.propagation.equations;
-    ns.position_tolerance = c.propagation.position_tolerance;
-    ns.central_gm = model.central_gm;
-    environment_provider environment = make_environment(eop, c.forces.ephemeris, model.forces.requirements(), c.start,
-                                                        c.start + c.propagation.duration);
-    m_propagator = std::make_unique<numerical_propagator<force_model_set>>(std::move(model.forces), ns, std::move(environment));
-    m_events = make_orbit_events(c.propagation.events, c.start, eop, c.forces.ephemeris, c.forces.srp.earth_radius);
+    numerical_setup setup = make_numerical_setup(c.forces, c.spacecraft, c.environment, c.propagation, eop, c.start,
+                                                 std::make_pair(c.start, c.start + c.propagation.duration));
+    const numerical_propagator_settings& ns = setup.integrator;
+    m_propagator = std::move(setup.propagator);
+    m_events = std::move(setup.events);
     const std::string form = ns.form == equations_form::cowell  ? "Cowell"
                              : ns.form == equations_form::encke ? "Encke"
                                                                 : "modified equinoctial elements";
@@ -184,7 +179,7 @@ class numerical_case_propagator final : public case_propagator {
     m_description.scalars.push_back({"propagator", "numerical, CVODE Adams, " + form, "",
                                      "SUNDIALS CVODE 6.4; Walker et al. 1985 for the equinoctial form"});
     m_description.scalars.push_back({"position tolerance", ns.position_tolerance, "m", ""});
-    for (const std::string& line : model.description) m_description.notes.push_back("Force model: " + line + ".");
+    for (const std::string& line : setup.force_model) m_description.notes.push_back("Force model: " + line + ".");
   }
   bool analytic() const override { return false; }
   std::optional<cartesian_state> state_at(double, std::string* why) const override {

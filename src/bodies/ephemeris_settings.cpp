@@ -14,6 +14,10 @@ ephemeris_settings ephemeris_from_text(const std::string& text) {
   return s;
 }
 
+std::string ephemeris_text(const ephemeris_settings& settings) {
+  return settings.source == ephemeris_source::file ? settings.file : std::string(named_ephemeris_names.to_string(settings.source));
+}
+
 std::string describe_ephemeris(const ephemeris_settings& settings) {
   switch (settings.source) {
     case ephemeris_source::de421: return "JPL DE421 (shipped extract data/ephemeris/de421_2000_2050.bsp)";

@@ -13,14 +13,18 @@ import os as _os
 from satforge._core import BrouwerLyddaneModel
 from satforge._core import BrouwerMeanElements
 from satforge._core import BrouwerMeanIterationSettings
+from satforge._core import CaseSettings
 from satforge._core import DomainError
+from satforge._core import EnvironmentSettings
 from satforge._core import EopTable
 from satforge._core import EopValues
 from satforge._core import Epoch
 from satforge._core import EquinoctialElements
 from satforge._core import EventSettings
+from satforge._core import ForceSettings
 from satforge._core import Frame
 from satforge._core import FrozenOrbit
+from satforge._core import GravitySettings
 from satforge._core import InvalidInputError
 from satforge._core import Jb2008Atmosphere
 from satforge._core import Jb2008Indices
@@ -35,11 +39,14 @@ from satforge._core import Omm
 from satforge._core import Panel
 from satforge._core import PanelLoad
 from satforge._core import PropagationError
+from satforge._core import PropagationSettings
 from satforge._core import RepeatGroundTrack
 from satforge._core import Sgp4
 from satforge._core import Sgp4Batch
 from satforge._core import Sgp4Gravity
 from satforge._core import Sgp4Status
+from satforge._core import SpacecraftSettings
+from satforge._core import SrpSettings
 from satforge._core import TimeScale
 from satforge._core import Tle
 from satforge._core import TorqueStatistics
@@ -107,6 +114,8 @@ from satforge._core import keplerian_to_cartesian
 from satforge._core import keplerian_to_equinoctial
 from satforge._core import keplerian_to_modified_equinoctial
 from satforge._core import kozai_from_brouwer_mean_motion
+from satforge._core import load_case
+from satforge._core import load_case_text
 from satforge._core import local_frame_angular_velocity
 from satforge._core import local_time_of_ascending_node
 from satforge._core import magnetic_torque
@@ -143,6 +152,7 @@ from satforge._core import render_case_report
 from satforge._core import repeat_ground_tracks
 from satforge._core import rotation_matrix
 from satforge._core import run_case
+from satforge._core import run_case_settings
 from satforge._core import run_case_text
 from satforge._core import rv2coe_auxiliary_angles
 from satforge._core import set_data_directory
@@ -179,7 +189,7 @@ from satforge._core import walker_constellation
 from satforge._core import worst_case_torques
 from . import _core
 from . import atmosphere
-__all__: list = ['BrouwerLyddaneModel', 'BrouwerMeanElements', 'BrouwerMeanIterationSettings', 'CIRCULAR_ECCENTRICITY_THRESHOLD', 'DomainError', 'EQUATORIAL_INCLINATION_THRESHOLD', 'EopTable', 'EopValues', 'Epoch', 'EquinoctialElements', 'EventSettings', 'Frame', 'FrozenOrbit', 'InvalidInputError', 'Jb2008Atmosphere', 'Jb2008Indices', 'JplEphemeris', 'KeplerPropagator', 'KeplerianElements', 'LocalFrame', 'MassProperties', 'MeteoroidEnvironment', 'ModifiedEquinoctialElements', 'Omm', 'Panel', 'PanelLoad', 'PropagationError', 'RepeatGroundTrack', 'SECONDS_PER_JULIAN_YEAR', 'Sgp4', 'Sgp4Batch', 'Sgp4Gravity', 'Sgp4Status', 'TimeScale', 'Tle', 'TorqueStatistics', 'UnloadingSizing', 'WalkerSatellite', 'WheelSizing', 'WorstCaseBudget', 'WorstCaseTorque', 'aerodynamic_load', 'apoapsis_radius', 'atomic_oxygen_exposure', 'atomic_oxygen_flux', 'bdot_detumbling_time', 'beta_angle', 'beta_angle_history', 'box_panels', 'brouwer_from_kozai_mean_motion', 'brouwer_mean_to_osculating', 'brouwer_mean_to_state', 'brouwer_secular_advance', 'cartesian_to_equinoctial', 'cartesian_to_keplerian', 'cartesian_to_modified_equinoctial', 'conical_shadow', 'cour_palais_critical_diameter', 'cour_palais_penetration_depth', 'critical_inclination', 'cylindrical_shadow', 'data_directory', 'earth_angular_velocity', 'earth_rotation_angle', 'eccentric_to_mean', 'eccentric_to_true', 'eclipse_fraction_circular', 'eme2000_to_gcrf', 'equinoctial_to_cartesian', 'equinoctial_to_keplerian', 'erosion_materials', 'expected_impacts', 'format_omm_xml', 'format_tles', 'from_local_relative', 'frozen_orbit_j2_j3', 'gcrf_to_eme2000', 'gcrf_to_eme2000_matrix', 'gcrf_to_itrf', 'gcrf_to_itrf_matrix', 'gcrf_to_teme', 'geodetic_to_itrf', 'gravity_gradient_torque', 'gravity_gradient_worst_case', 'ground_track', 'grun_flux', 'hyperbolic_to_mean', 'hyperbolic_to_true', 'inertial_to_local_matrix', 'itrf_to_gcrf', 'itrf_to_gcrf_matrix', 'itrf_to_geodetic', 'itrf_to_ned_matrix', 'itrf_to_teme', 'jb2008', 'jb2008_density', 'keplerian_to_cartesian', 'keplerian_to_equinoctial', 'keplerian_to_modified_equinoctial', 'kozai_from_brouwer_mean_motion', 'local_frame_angular_velocity', 'local_time_of_ascending_node', 'magnetic_torque', 'magnetorquer_dipole', 'make_mass_properties', 'make_panel', 'mean_motion', 'mean_to_true', 'meteoroid_environment', 'modified_equinoctial_to_cartesian', 'modified_equinoctial_to_keplerian', 'moon_ecliptic_meeus', 'moon_position_low_precision', 'moon_position_meeus', 'nasa91_flux', 'orbital_period', 'osculating_to_brouwer_mean', 'parabolic_to_mean', 'parabolic_to_true', 'parse_omm_kvn', 'parse_omm_xml', 'parse_tle', 'parse_tles', 'particle_kinetic_energy', 'penumbra_g', 'periapsis_radius', 'probability_of_no_impact', 'propagate_kepler', 'propagate_numerical', 'raan_from_local_time_of_ascending_node', 'read_omm_file', 'read_tle_file', 'render_case_report', 'repeat_ground_tracks', 'rotation_matrix', 'run_case', 'run_case_text', 'rv2coe_auxiliary_angles', 'set_data_directory', 'size_momentum_unloading', 'size_reaction_wheel', 'solar_radiation_load', 'solve_kepler_elliptic', 'solve_kepler_hyperbolic', 'solve_kepler_parabolic', 'solve_repeat_ground_track', 'specific_energy', 'sphere_diameter', 'sphere_mass', 'state_to_brouwer_mean', 'sun_position_low_precision', 'sun_right_ascension', 'sun_synchronous_inclination', 'sun_synchronous_node_rate', 'sun_synchronous_semi_major_axis', 'teme_to_gcrf', 'teme_to_itrf', 'teme_to_itrf_matrix', 'tle_checksum', 'to_local_relative', 'torque_history', 'torque_statistics', 'transform', 'true_to_eccentric', 'true_to_hyperbolic', 'true_to_mean', 'true_to_parabolic', 'umbra_g', 'validate_case', 'walker_constellation', 'worst_case_torques', '__version__', 'atmosphere']
+__all__: list = ['BrouwerLyddaneModel', 'BrouwerMeanElements', 'BrouwerMeanIterationSettings', 'CIRCULAR_ECCENTRICITY_THRESHOLD', 'CaseSettings', 'DomainError', 'EQUATORIAL_INCLINATION_THRESHOLD', 'EnvironmentSettings', 'EopTable', 'EopValues', 'Epoch', 'EquinoctialElements', 'EventSettings', 'ForceSettings', 'Frame', 'FrozenOrbit', 'GravitySettings', 'InvalidInputError', 'Jb2008Atmosphere', 'Jb2008Indices', 'JplEphemeris', 'KeplerPropagator', 'KeplerianElements', 'LocalFrame', 'MassProperties', 'MeteoroidEnvironment', 'ModifiedEquinoctialElements', 'Omm', 'Panel', 'PanelLoad', 'PropagationError', 'PropagationSettings', 'RepeatGroundTrack', 'SECONDS_PER_JULIAN_YEAR', 'Sgp4', 'Sgp4Batch', 'Sgp4Gravity', 'Sgp4Status', 'SpacecraftSettings', 'SrpSettings', 'TimeScale', 'Tle', 'TorqueStatistics', 'UnloadingSizing', 'WalkerSatellite', 'WheelSizing', 'WorstCaseBudget', 'WorstCaseTorque', 'aerodynamic_load', 'apoapsis_radius', 'atomic_oxygen_exposure', 'atomic_oxygen_flux', 'bdot_detumbling_time', 'beta_angle', 'beta_angle_history', 'box_panels', 'brouwer_from_kozai_mean_motion', 'brouwer_mean_to_osculating', 'brouwer_mean_to_state', 'brouwer_secular_advance', 'cartesian_to_equinoctial', 'cartesian_to_keplerian', 'cartesian_to_modified_equinoctial', 'conical_shadow', 'cour_palais_critical_diameter', 'cour_palais_penetration_depth', 'critical_inclination', 'cylindrical_shadow', 'data_directory', 'earth_angular_velocity', 'earth_rotation_angle', 'eccentric_to_mean', 'eccentric_to_true', 'eclipse_fraction_circular', 'eme2000_to_gcrf', 'equinoctial_to_cartesian', 'equinoctial_to_keplerian', 'erosion_materials', 'expected_impacts', 'format_omm_xml', 'format_tles', 'from_local_relative', 'frozen_orbit_j2_j3', 'gcrf_to_eme2000', 'gcrf_to_eme2000_matrix', 'gcrf_to_itrf', 'gcrf_to_itrf_matrix', 'gcrf_to_teme', 'geodetic_to_itrf', 'gravity_gradient_torque', 'gravity_gradient_worst_case', 'ground_track', 'grun_flux', 'hyperbolic_to_mean', 'hyperbolic_to_true', 'inertial_to_local_matrix', 'itrf_to_gcrf', 'itrf_to_gcrf_matrix', 'itrf_to_geodetic', 'itrf_to_ned_matrix', 'itrf_to_teme', 'jb2008', 'jb2008_density', 'keplerian_to_cartesian', 'keplerian_to_equinoctial', 'keplerian_to_modified_equinoctial', 'kozai_from_brouwer_mean_motion', 'load_case', 'load_case_text', 'local_frame_angular_velocity', 'local_time_of_ascending_node', 'magnetic_torque', 'magnetorquer_dipole', 'make_mass_properties', 'make_panel', 'mean_motion', 'mean_to_true', 'meteoroid_environment', 'modified_equinoctial_to_cartesian', 'modified_equinoctial_to_keplerian', 'moon_ecliptic_meeus', 'moon_position_low_precision', 'moon_position_meeus', 'nasa91_flux', 'orbital_period', 'osculating_to_brouwer_mean', 'parabolic_to_mean', 'parabolic_to_true', 'parse_omm_kvn', 'parse_omm_xml', 'parse_tle', 'parse_tles', 'particle_kinetic_energy', 'penumbra_g', 'periapsis_radius', 'probability_of_no_impact', 'propagate_kepler', 'propagate_numerical', 'raan_from_local_time_of_ascending_node', 'read_omm_file', 'read_tle_file', 'render_case_report', 'repeat_ground_tracks', 'rotation_matrix', 'run_case', 'run_case_settings', 'run_case_text', 'rv2coe_auxiliary_angles', 'set_data_directory', 'size_momentum_unloading', 'size_reaction_wheel', 'solar_radiation_load', 'solve_kepler_elliptic', 'solve_kepler_hyperbolic', 'solve_kepler_parabolic', 'solve_repeat_ground_track', 'specific_energy', 'sphere_diameter', 'sphere_mass', 'state_to_brouwer_mean', 'sun_position_low_precision', 'sun_right_ascension', 'sun_synchronous_inclination', 'sun_synchronous_node_rate', 'sun_synchronous_semi_major_axis', 'teme_to_gcrf', 'teme_to_itrf', 'teme_to_itrf_matrix', 'tle_checksum', 'to_local_relative', 'torque_history', 'torque_statistics', 'transform', 'true_to_eccentric', 'true_to_hyperbolic', 'true_to_mean', 'true_to_parabolic', 'umbra_g', 'validate_case', 'walker_constellation', 'worst_case_torques', '__version__', 'atmosphere']
 CIRCULAR_ECCENTRICITY_THRESHOLD: float = 1e-12
 EQUATORIAL_INCLINATION_THRESHOLD: float = 1e-12
 SECONDS_PER_JULIAN_YEAR: float = 31557600.0

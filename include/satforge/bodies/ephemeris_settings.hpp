@@ -35,6 +35,9 @@ struct ephemeris_settings {
 /// The Python and command-line form: "de421", "analytic", or else the path of an SPK file.
 ephemeris_settings ephemeris_from_text(const std::string& text);
 
+/// The inverse of ephemeris_from_text: "de421", "analytic" or the SPK file's path.
+std::string ephemeris_text(const ephemeris_settings& settings);
+
 /// One line for reports: "JPL DE421 (shipped extract data/ephemeris/de421_2000_2050.bsp)",
 /// "analytic series (Montenbruck & Gill sec. 3.3.2)" or "JPL SPK file <path>".
 std::string describe_ephemeris(const ephemeris_settings& settings);

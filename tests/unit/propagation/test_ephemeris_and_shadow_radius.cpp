@@ -60,6 +60,8 @@ TEST_CASE("ephemeris settings: names and files", "[propagation][ephemeris]") {
   CHECK(file.file == "eph/de440_2020_2030.bsp");
   CHECK(describe_ephemeris(file) == "JPL SPK file eph/de440_2020_2030.bsp");
   CHECK_THAT(describe_ephemeris({}), StartsWith("JPL DE421"));
+  // ephemeris_text is the inverse of ephemeris_from_text (Python's ForceSettings.ephemeris)
+  for (const char* text : {"de421", "analytic", "eph/de440_2020_2030.bsp"}) CHECK(ephemeris_text(ephemeris_from_text(text)) == text);
 }
 
 TEST_CASE("ephemeris: a user SPK file in the shipped format gives its Sun and Moon", "[propagation][ephemeris]") {

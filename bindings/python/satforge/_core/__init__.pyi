@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import typing
 from . import _atmosphere
-__all__: list[str] = ['BrouwerLyddaneModel', 'BrouwerMeanElements', 'BrouwerMeanIterationSettings', 'CIRCULAR_ECCENTRICITY_THRESHOLD', 'DomainError', 'EQUATORIAL_INCLINATION_THRESHOLD', 'EopTable', 'EopValues', 'Epoch', 'EquinoctialElements', 'EventSettings', 'Frame', 'FrozenOrbit', 'InvalidInputError', 'Jb2008Atmosphere', 'Jb2008Indices', 'JplEphemeris', 'KeplerPropagator', 'KeplerianElements', 'LocalFrame', 'MassProperties', 'MeteoroidEnvironment', 'ModifiedEquinoctialElements', 'Omm', 'Panel', 'PanelLoad', 'PropagationError', 'RepeatGroundTrack', 'SECONDS_PER_JULIAN_YEAR', 'Sgp4', 'Sgp4Batch', 'Sgp4Gravity', 'Sgp4Status', 'TimeScale', 'Tle', 'TorqueStatistics', 'UnloadingSizing', 'WalkerSatellite', 'WheelSizing', 'WorstCaseBudget', 'WorstCaseTorque', 'aerodynamic_load', 'apoapsis_radius', 'atomic_oxygen_exposure', 'atomic_oxygen_flux', 'bdot_detumbling_time', 'beta_angle', 'beta_angle_history', 'box_panels', 'brouwer_from_kozai_mean_motion', 'brouwer_mean_to_osculating', 'brouwer_mean_to_state', 'brouwer_secular_advance', 'cartesian_to_equinoctial', 'cartesian_to_keplerian', 'cartesian_to_modified_equinoctial', 'conical_shadow', 'cour_palais_critical_diameter', 'cour_palais_penetration_depth', 'critical_inclination', 'cylindrical_shadow', 'data_directory', 'earth_angular_velocity', 'earth_rotation_angle', 'eccentric_to_mean', 'eccentric_to_true', 'eclipse_fraction_circular', 'eme2000_to_gcrf', 'equinoctial_to_cartesian', 'equinoctial_to_keplerian', 'erosion_materials', 'expected_impacts', 'format_omm_xml', 'format_tles', 'from_local_relative', 'frozen_orbit_j2_j3', 'gcrf_to_eme2000', 'gcrf_to_eme2000_matrix', 'gcrf_to_itrf', 'gcrf_to_itrf_matrix', 'gcrf_to_teme', 'geodetic_to_itrf', 'gravity_gradient_torque', 'gravity_gradient_worst_case', 'ground_track', 'grun_flux', 'hyperbolic_to_mean', 'hyperbolic_to_true', 'inertial_to_local_matrix', 'itrf_to_gcrf', 'itrf_to_gcrf_matrix', 'itrf_to_geodetic', 'itrf_to_ned_matrix', 'itrf_to_teme', 'jb2008', 'jb2008_density', 'keplerian_to_cartesian', 'keplerian_to_equinoctial', 'keplerian_to_modified_equinoctial', 'kozai_from_brouwer_mean_motion', 'local_frame_angular_velocity', 'local_time_of_ascending_node', 'magnetic_torque', 'magnetorquer_dipole', 'make_mass_properties', 'make_panel', 'mean_motion', 'mean_to_true', 'meteoroid_environment', 'modified_equinoctial_to_cartesian', 'modified_equinoctial_to_keplerian', 'moon_ecliptic_meeus', 'moon_position_low_precision', 'moon_position_meeus', 'nasa91_flux', 'orbital_period', 'osculating_to_brouwer_mean', 'parabolic_to_mean', 'parabolic_to_true', 'parse_omm_kvn', 'parse_omm_xml', 'parse_tle', 'parse_tles', 'particle_kinetic_energy', 'penumbra_g', 'periapsis_radius', 'probability_of_no_impact', 'propagate_kepler', 'propagate_numerical', 'raan_from_local_time_of_ascending_node', 'read_omm_file', 'read_tle_file', 'render_case_report', 'repeat_ground_tracks', 'rotation_matrix', 'run_case', 'run_case_text', 'rv2coe_auxiliary_angles', 'set_data_directory', 'size_momentum_unloading', 'size_reaction_wheel', 'solar_radiation_load', 'solve_kepler_elliptic', 'solve_kepler_hyperbolic', 'solve_kepler_parabolic', 'solve_repeat_ground_track', 'specific_energy', 'sphere_diameter', 'sphere_mass', 'state_to_brouwer_mean', 'sun_position_low_precision', 'sun_right_ascension', 'sun_synchronous_inclination', 'sun_synchronous_node_rate', 'sun_synchronous_semi_major_axis', 'teme_to_gcrf', 'teme_to_itrf', 'teme_to_itrf_matrix', 'tle_checksum', 'to_local_relative', 'torque_history', 'torque_statistics', 'transform', 'true_to_eccentric', 'true_to_hyperbolic', 'true_to_mean', 'true_to_parabolic', 'umbra_g', 'validate_case', 'walker_constellation', 'worst_case_torques']
+__all__: list[str] = ['BrouwerLyddaneModel', 'BrouwerMeanElements', 'BrouwerMeanIterationSettings', 'CIRCULAR_ECCENTRICITY_THRESHOLD', 'CaseSettings', 'DomainError', 'EQUATORIAL_INCLINATION_THRESHOLD', 'EnvironmentSettings', 'EopTable', 'EopValues', 'Epoch', 'EquinoctialElements', 'EventSettings', 'ForceSettings', 'Frame', 'FrozenOrbit', 'GravitySettings', 'InvalidInputError', 'Jb2008Atmosphere', 'Jb2008Indices', 'JplEphemeris', 'KeplerPropagator', 'KeplerianElements', 'LocalFrame', 'MassProperties', 'MeteoroidEnvironment', 'ModifiedEquinoctialElements', 'Omm', 'Panel', 'PanelLoad', 'PropagationError', 'PropagationSettings', 'RepeatGroundTrack', 'SECONDS_PER_JULIAN_YEAR', 'Sgp4', 'Sgp4Batch', 'Sgp4Gravity', 'Sgp4Status', 'SpacecraftSettings', 'SrpSettings', 'TimeScale', 'Tle', 'TorqueStatistics', 'UnloadingSizing', 'WalkerSatellite', 'WheelSizing', 'WorstCaseBudget', 'WorstCaseTorque', 'aerodynamic_load', 'apoapsis_radius', 'atomic_oxygen_exposure', 'atomic_oxygen_flux', 'bdot_detumbling_time', 'beta_angle', 'beta_angle_history', 'box_panels', 'brouwer_from_kozai_mean_motion', 'brouwer_mean_to_osculating', 'brouwer_mean_to_state', 'brouwer_secular_advance', 'cartesian_to_equinoctial', 'cartesian_to_keplerian', 'cartesian_to_modified_equinoctial', 'conical_shadow', 'cour_palais_critical_diameter', 'cour_palais_penetration_depth', 'critical_inclination', 'cylindrical_shadow', 'data_directory', 'earth_angular_velocity', 'earth_rotation_angle', 'eccentric_to_mean', 'eccentric_to_true', 'eclipse_fraction_circular', 'eme2000_to_gcrf', 'equinoctial_to_cartesian', 'equinoctial_to_keplerian', 'erosion_materials', 'expected_impacts', 'format_omm_xml', 'format_tles', 'from_local_relative', 'frozen_orbit_j2_j3', 'gcrf_to_eme2000', 'gcrf_to_eme2000_matrix', 'gcrf_to_itrf', 'gcrf_to_itrf_matrix', 'gcrf_to_teme', 'geodetic_to_itrf', 'gravity_gradient_torque', 'gravity_gradient_worst_case', 'ground_track', 'grun_flux', 'hyperbolic_to_mean', 'hyperbolic_to_true', 'inertial_to_local_matrix', 'itrf_to_gcrf', 'itrf_to_gcrf_matrix', 'itrf_to_geodetic', 'itrf_to_ned_matrix', 'itrf_to_teme', 'jb2008', 'jb2008_density', 'keplerian_to_cartesian', 'keplerian_to_equinoctial', 'keplerian_to_modified_equinoctial', 'kozai_from_brouwer_mean_motion', 'load_case', 'load_case_text', 'local_frame_angular_velocity', 'local_time_of_ascending_node', 'magnetic_torque', 'magnetorquer_dipole', 'make_mass_properties', 'make_panel', 'mean_motion', 'mean_to_true', 'meteoroid_environment', 'modified_equinoctial_to_cartesian', 'modified_equinoctial_to_keplerian', 'moon_ecliptic_meeus', 'moon_position_low_precision', 'moon_position_meeus', 'nasa91_flux', 'orbital_period', 'osculating_to_brouwer_mean', 'parabolic_to_mean', 'parabolic_to_true', 'parse_omm_kvn', 'parse_omm_xml', 'parse_tle', 'parse_tles', 'particle_kinetic_energy', 'penumbra_g', 'periapsis_radius', 'probability_of_no_impact', 'propagate_kepler', 'propagate_numerical', 'raan_from_local_time_of_ascending_node', 'read_omm_file', 'read_tle_file', 'render_case_report', 'repeat_ground_tracks', 'rotation_matrix', 'run_case', 'run_case_settings', 'run_case_text', 'rv2coe_auxiliary_angles', 'set_data_directory', 'size_momentum_unloading', 'size_reaction_wheel', 'solar_radiation_load', 'solve_kepler_elliptic', 'solve_kepler_hyperbolic', 'solve_kepler_parabolic', 'solve_repeat_ground_track', 'specific_energy', 'sphere_diameter', 'sphere_mass', 'state_to_brouwer_mean', 'sun_position_low_precision', 'sun_right_ascension', 'sun_synchronous_inclination', 'sun_synchronous_node_rate', 'sun_synchronous_semi_major_axis', 'teme_to_gcrf', 'teme_to_itrf', 'teme_to_itrf_matrix', 'tle_checksum', 'to_local_relative', 'torque_history', 'torque_statistics', 'transform', 'true_to_eccentric', 'true_to_hyperbolic', 'true_to_mean', 'true_to_parabolic', 'umbra_g', 'validate_case', 'walker_constellation', 'worst_case_torques']
 class InvalidInputError(ValueError):
     """
     Bad arguments or a bad case file: the message names file:line:column, key, value and what was expected.
@@ -855,6 +855,390 @@ class EventSettings:
         """
     @stop.setter
     def stop(self, arg0: bool) -> None:
+        ...
+class SpacecraftSettings:
+    """
+    The spacecraft as the orbit's force model sees it
+    (cannonball), as a case file's spacecraft: mass [kg], drag_area [m^2], drag_coefficient Cd,
+    srp_area [m^2], reflectivity_coefficient Cr (1 absorbing .. 2 mirror).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Every attribute may be given by keyword: mass, drag_area, drag_coefficient, srp_area, reflectivity_coefficient.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def drag_area(self) -> float:
+        """
+        [m^2]
+        """
+    @drag_area.setter
+    def drag_area(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def drag_coefficient(self) -> float:
+        """
+        Cd [-]
+        """
+    @drag_coefficient.setter
+    def drag_coefficient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mass(self) -> float:
+        """
+        [kg]
+        """
+    @mass.setter
+    def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reflectivity_coefficient(self) -> float:
+        """
+        Cr [-]
+        """
+    @reflectivity_coefficient.setter
+    def reflectivity_coefficient(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def srp_area(self) -> float:
+        """
+        [m^2]
+        """
+    @srp_area.setter
+    def srp_area(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class GravitySettings:
+    """
+    Earth gravity, as a case file's forces.gravity:
+    model 'point_mass' | 'zonal' (closed-form J2..J6, degree 2..6) | 'egm96' | 'jgm3' | 'file' (the
+    ICGEM .gfc file `file`), to degree and order (order 0: zonal terms only).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Every attribute may be given by keyword: model, degree, order, file.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def degree(self) -> int:
+        """
+        Maximum degree.
+        """
+    @degree.setter
+    def degree(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def file(self) -> str:
+        """
+        model 'file': the path of the ICGEM .gfc file.
+        """
+    @file.setter
+    def file(self, arg0: str) -> None:
+        ...
+    @property
+    def model(self) -> str:
+        """
+        The model's name.
+        """
+    @model.setter
+    def model(self, arg1: str) -> None:
+        ...
+    @property
+    def order(self) -> int:
+        """
+        Maximum order (<= degree).
+        """
+    @order.setter
+    def order(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class SrpSettings:
+    """
+    Solar radiation pressure (cannonball), as a case file's
+    forces.srp: enabled, the Earth's shadow 'none' | 'cylindrical' | 'conical', the Moon's shadow,
+    the pressure at 1 au [N/m^2] (default 1361 W/m^2 / c) and the radius of the Earth sphere of the
+    shadow [m] (default 6378136.3, also that of the umbra/penumbra events).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Every attribute may be given by keyword: enabled, shadow, moon_shadow, solar_pressure, earth_radius.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def earth_radius(self) -> float:
+        """
+        Radius of the Earth sphere of the shadow [m].
+        """
+    @earth_radius.setter
+    def earth_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def enabled(self) -> bool:
+        """
+        Whether the force model has the SRP term.
+        """
+    @enabled.setter
+    def enabled(self, arg0: bool) -> None:
+        ...
+    @property
+    def moon_shadow(self) -> bool:
+        """
+        Also the Moon's conical shadow.
+        """
+    @moon_shadow.setter
+    def moon_shadow(self, arg0: bool) -> None:
+        ...
+    @property
+    def shadow(self) -> str:
+        """
+        The shadow model's name.
+        """
+    @shadow.setter
+    def shadow(self, arg1: str) -> None:
+        ...
+    @property
+    def solar_pressure(self) -> float:
+        """
+        Radiation pressure at 1 au [N/m^2].
+        """
+    @solar_pressure.setter
+    def solar_pressure(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ForceSettings:
+    """
+    The force model of a numerical propagation, as a case
+    file's forces: section: gravity (a GravitySettings), drag (bool; the atmosphere is the
+    environment's), srp (an SrpSettings), third_bodies (['sun', 'moon']), relativity (bool) and the
+    ephemeris of the Sun and Moon: 'de421' (the shipped extract), 'analytic' or the path of a JPL SPK
+    file. describe() gives the force model's description, one line per term.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Every attribute may be given by keyword: gravity, drag, srp, third_bodies, relativity, ephemeris.
+        """
+    def __repr__(self) -> str:
+        ...
+    def describe(self, spacecraft: SpacecraftSettings = ..., environment: EnvironmentSettings = ...) -> list[str]:
+        """
+        The force model these settings build (with the spacecraft's properties and the environment's
+        atmosphere and space weather), one line per term: the lines a case report prints as
+        'Force model: ...' and propagate_numerical returns as 'force_model'. Builds the model (reads
+        the gravity field, the space-weather file): InvalidInputError for settings it cannot build.
+        """
+    @property
+    def drag(self) -> bool:
+        """
+        Atmospheric drag in the environment's atmosphere.
+        """
+    @drag.setter
+    def drag(self, arg1: bool) -> None:
+        ...
+    @property
+    def ephemeris(self) -> str:
+        """
+        'de421', 'analytic' or the path of a JPL SPK file.
+        """
+    @ephemeris.setter
+    def ephemeris(self, arg1: str) -> None:
+        ...
+    @property
+    def gravity(self) -> GravitySettings:
+        """
+        Earth gravity (a GravitySettings; assign a new one to change it).
+        """
+    @gravity.setter
+    def gravity(self, arg0: GravitySettings) -> None:
+        ...
+    @property
+    def relativity(self) -> bool:
+        """
+        The Schwarzschild term.
+        """
+    @relativity.setter
+    def relativity(self, arg0: bool) -> None:
+        ...
+    @property
+    def srp(self) -> SrpSettings:
+        """
+        Solar radiation pressure (an SrpSettings).
+        """
+    @srp.setter
+    def srp(self, arg0: SrpSettings) -> None:
+        ...
+    @property
+    def third_bodies(self) -> list[str]:
+        """
+        Third bodies by name ('sun', 'moon').
+        """
+    @third_bodies.setter
+    def third_bodies(self, arg1: collections.abc.Sequence[str]) -> None:
+        ...
+class EnvironmentSettings:
+    """
+    A case file's environment: the atmosphere (a
+    satforge.atmosphere.AtmosphereSettings) and its space-weather source (a
+    satforge.atmosphere.SpaceWeather; None: the shipped file), used by drag.
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Every attribute may be given by keyword: atmosphere, space_weather.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def atmosphere(self) -> _atmosphere.AtmosphereSettings:
+        """
+        The atmosphere model (an AtmosphereSettings).
+        """
+    @atmosphere.setter
+    def atmosphere(self, arg0: _atmosphere.AtmosphereSettings) -> None:
+        ...
+    @property
+    def space_weather(self) -> _atmosphere.SpaceWeather:
+        """
+        The space-weather source (a SpaceWeather, read when first used); None sets the default.
+        """
+    @space_weather.setter
+    def space_weather(self, arg1: _atmosphere.SpaceWeather) -> None:
+        ...
+class PropagationSettings:
+    """
+    A case file's propagation: the propagator
+    ('kepler' | 'numerical' | 'j2_secular' | 'sgp4'), duration and output step [s], the equations
+    ('equinoctial' | 'cowell' | 'encke') and position tolerance [m] of the numerical propagator, the
+    Earth orientation ('default', 'none' or a file's path), the SGP4 constants and operation mode, and
+    the events (a list of EventSettings; assign a new list to change them).
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Every attribute may be given by keyword: propagator, duration, step, equations, position_tolerance, eop, sgp4_constants, sgp4_opsmode, events.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def duration(self) -> float:
+        """
+        [s]
+        """
+    @duration.setter
+    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def eop(self) -> str:
+        """
+        'default' (the shipped EOP file), 'none' (zero EOP) or a file's path.
+        """
+    @eop.setter
+    def eop(self, arg1: str) -> None:
+        ...
+    @property
+    def equations(self) -> str:
+        """
+        numerical: the equations' form.
+        """
+    @equations.setter
+    def equations(self, arg1: str) -> None:
+        ...
+    @property
+    def events(self) -> list[EventSettings]:
+        """
+        numerical: the events detected (EventSettings).
+        """
+    @events.setter
+    def events(self, arg0: collections.abc.Sequence[EventSettings]) -> None:
+        ...
+    @property
+    def position_tolerance(self) -> float:
+        """
+        numerical: [m]
+        """
+    @position_tolerance.setter
+    def position_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def propagator(self) -> str:
+        """
+        The propagator's name.
+        """
+    @propagator.setter
+    def propagator(self, arg1: str) -> None:
+        ...
+    @property
+    def sgp4_constants(self) -> str:
+        """
+        sgp4: the constant set.
+        """
+    @sgp4_constants.setter
+    def sgp4_constants(self, arg1: str) -> None:
+        ...
+    @property
+    def sgp4_opsmode(self) -> str:
+        """
+        sgp4: the operation mode.
+        """
+    @sgp4_opsmode.setter
+    def sgp4_opsmode(self, arg1: str) -> None:
+        ...
+    @property
+    def step(self) -> float:
+        """
+        Output step [s].
+        """
+    @step.setter
+    def step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CaseSettings:
+    """
+    What a case file says (satforge.load_case): its name, epoch,
+    and the settings of its numerical propagation, as the Python classes propagate_numerical takes
+    (forces, spacecraft, environment, propagation; attributes of the loaded case, changed in place).
+    """
+    environment: EnvironmentSettings
+    forces: ForceSettings
+    propagation: PropagationSettings
+    spacecraft: SpacecraftSettings
+    def __repr__(self) -> str:
+        ...
+    def initial_state(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The orbit's GCRF state at the case epoch (6,) [m, m/s], as the case's propagators start from it.
+        """
+    @property
+    def analyses(self) -> list[str]:
+        """
+        The analyses' names, in order.
+        """
+    @property
+    def description(self) -> str:
+        ...
+    @property
+    def file(self) -> str:
+        """
+        The case file's path ('' for text).
+        """
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def start(self) -> Epoch:
+        """
+        The case epoch.
+        """
+    @start.setter
+    def start(self, arg0: Epoch) -> None:
         ...
 class MeteoroidEnvironment:
     """
@@ -1893,6 +2277,15 @@ def kozai_from_brouwer_mean_motion(n_brouwer: typing.SupportsFloat | typing.Supp
     """
     Kozai mean motion [rad/s] from a Brouwer mean motion [rad/s] (inverse, by iteration).
     """
+def load_case(path: str) -> CaseSettings:
+    """
+    Loads a case file into a CaseSettings (its forces, spacecraft, environment and propagation as the
+    settings classes propagate_numerical takes) without running it; InvalidInputError as validate_case.
+    """
+def load_case_text(yaml_text: str, name: str = '<python>') -> CaseSettings:
+    """
+    Loads a case given as YAML text (see load_case).
+    """
 def local_frame_angular_velocity(frame: str | LocalFrame, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[6, 1]"], mu: typing.SupportsFloat | typing.SupportsIndex = 398600441500000.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """
     Angular velocity [rad/s] (inertial axes) of the local frame for two-body motion (mu [m^3/s^2]).
@@ -2005,23 +2398,33 @@ def propagate_kepler(state: typing.Annotated[numpy.typing.ArrayLike, numpy.float
     """
     Two-body state(s) [x, y, z, vx, vy, vz] (m, m/s) a time dt [s] after `state` (shape (6,)): dt scalar -> (6,), dt of shape (N,) -> (N, 6). Universal variables (Vallado 4th ed., Algorithm 8), every conic, any time span. gm [m^3/s^2] defaults to EGM96 Earth (3.986004415e14). Raises ValueError for invalid input, RuntimeError (propagation_error) if the iteration fails. The GIL is released during the computation.
     """
-def propagate_numerical(start: Epoch, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], *, gravity: str = 'egm96', degree: typing.SupportsInt | typing.SupportsIndex = 2, order: typing.SupportsInt | typing.SupportsIndex = 0, gravity_file: str = '', drag: bool = False, atmosphere: str = 'exponential', srp: bool = False, shadow: str = 'conical', third_bodies: collections.abc.Sequence[str] = [], relativity: bool = False, mass: typing.SupportsFloat | typing.SupportsIndex = 100.0, drag_area: typing.SupportsFloat | typing.SupportsIndex = 1.0, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex = 2.2, srp_area: typing.SupportsFloat | typing.SupportsIndex = 1.0, reflectivity_coefficient: typing.SupportsFloat | typing.SupportsIndex = 1.3, equations: str = 'equinoctial', position_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-05, eop: str = 'default', events: list = [], space_weather: _atmosphere.SpaceWeather = None, solar_pressure: typing.SupportsFloat | typing.SupportsIndex = 4.53980733564685e-06, shadow_earth_radius: typing.SupportsFloat | typing.SupportsIndex = 6378136.3, ephemeris: str = 'de421') -> dict:
+def propagate_numerical(start: Epoch, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], *, forces: ForceSettings | None = None, spacecraft: SpacecraftSettings | None = None, environment: EnvironmentSettings | None = None, propagation: PropagationSettings | None = None, events: list | None = None, gravity: str | None = None, degree: typing.SupportsInt | typing.SupportsIndex | None = None, order: typing.SupportsInt | typing.SupportsIndex | None = None, gravity_file: str | None = None, drag: bool | None = None, atmosphere: str | None = None, srp: bool | None = None, shadow: str | None = None, third_bodies: collections.abc.Sequence[str] | None = None, relativity: bool | None = None, mass: typing.SupportsFloat | typing.SupportsIndex | None = None, drag_area: typing.SupportsFloat | typing.SupportsIndex | None = None, drag_coefficient: typing.SupportsFloat | typing.SupportsIndex | None = None, srp_area: typing.SupportsFloat | typing.SupportsIndex | None = None, reflectivity_coefficient: typing.SupportsFloat | typing.SupportsIndex | None = None, equations: str | None = None, position_tolerance: typing.SupportsFloat | typing.SupportsIndex | None = None, eop: str | None = None, space_weather: _atmosphere.SpaceWeather = None, solar_pressure: typing.SupportsFloat | typing.SupportsIndex | None = None, shadow_earth_radius: typing.SupportsFloat | typing.SupportsIndex | None = None, ephemeris: str | None = None) -> dict:
     """
     Numerical orbit propagation (CVODE Adams) from `start` (Epoch) and a GCRF state (6,) [m, m/s] over
-    `times` (N,) [s since start, increasing]. Forces: gravity 'point_mass' | 'zonal' (degree 2..6) |
-    'egm96' | 'jgm3' to degree/order, or the ICGEM .gfc file `gravity_file` to degree/order; drag (atmosphere: one of satforge.atmosphere.model_names, its
-    indices from `space_weather`, a satforge.atmosphere.SpaceWeather, default the shipped file);
-    srp (shadow 'none' |
-    'cylindrical' | 'conical'; solar_pressure at 1 au [N/m^2], default 1361 W/m^2 / c; shadow_earth_radius [m],
-    default 6378136.3, also that of the umbra/penumbra events); third_bodies ['sun', 'moon']; relativity;
-    ephemeris of the Sun and Moon (third bodies, SRP, Harris-Priester drag, eclipse events): 'de421' (the
-    shipped extract, 2000-2050), 'analytic' or the path of a JPL SPK file (e.g. a DE440 extract). Events: names
-    'ascending_node', 'descending_node', 'node', 'periapsis', 'apoapsis', 'apsis', 'umbra', 'penumbra',
-    ('altitude', metres), EventSettings (heights, dates, manoeuvres, with direction and stop, checked
-    as a case file's), or {'g': g(t_tai_seconds, state) -> float, 'direction': 'increasing' |
-    'decreasing' | 'both', 'stop': bool, 'name': str}. Returns a dict: times, states (N, 6), masses,
-    events [{name, t, epoch, increasing, state, mass}], statistics, stopped_by_event, final_time,
-    final_state, force_model (a description per term). The GIL is released while integrating.
+    `times` (N,) [s since start, increasing], with the settings a case file gives: forces (a ForceSettings),
+    spacecraft (a SpacecraftSettings), environment (an EnvironmentSettings: atmosphere and space weather)
+    and propagation (a PropagationSettings: its equations, position_tolerance, eop and events; its
+    propagator, duration and step are not read), each default-constructed when not given. The case
+    propagator makes the same call: the same settings give the same states.
+    Every further keyword given (not None) replaces one field of those settings:
+    forces: gravity 'point_mass' | 'zonal' (degree 2..6) | 'egm96' | 'jgm3' (default egm96) to degree/order
+    (default 2/0), or the ICGEM .gfc file `gravity_file` to degree/order; drag (default False); srp (default
+    False; shadow 'none' | 'cylindrical' | 'conical' (default); solar_pressure at 1 au [N/m^2], default
+    1361 W/m^2 / c; shadow_earth_radius [m], default 6378136.3, also that of the umbra/penumbra events);
+    third_bodies ['sun', 'moon']; relativity; ephemeris of the Sun and Moon (third bodies, SRP,
+    Harris-Priester drag, eclipse events): 'de421' (default, the shipped extract, 2000-2050), 'analytic' or
+    the path of a JPL SPK file (e.g. a DE440 extract). spacecraft: mass [kg] (default 100), drag_area [m^2]
+    (1), drag_coefficient (2.2), srp_area [m^2] (1), reflectivity_coefficient (1.3). environment:
+    atmosphere (one of satforge.atmosphere.model_names, default exponential), space_weather (a
+    satforge.atmosphere.SpaceWeather, default the shipped file). propagation: equations 'equinoctial'
+    (default) | 'cowell' | 'encke', position_tolerance [m] (default 1e-5), eop 'default' | 'none' | a file,
+    and events, which replace the propagation's: names 'ascending_node', 'descending_node', 'node',
+    'periapsis', 'apoapsis', 'apsis', 'umbra', 'penumbra', ('altitude', metres), EventSettings (heights,
+    dates, manoeuvres, with direction and stop, checked as a case file's), or {'g': g(t_tai_seconds,
+    state) -> float, 'direction': 'increasing' | 'decreasing' | 'both', 'stop': bool, 'name': str}.
+    Returns a dict: times, states (N, 6), masses, events [{name, t, epoch, increasing, state, mass}],
+    statistics, stopped_by_event, final_time, final_state, force_model (a description per term). The GIL
+    is released while integrating.
     """
 def raan_from_local_time_of_ascending_node(epoch: Epoch, ltan_hours: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
@@ -2053,6 +2456,11 @@ def run_case(path: str) -> dict:
     (id, title, scalars [{id, name, value, unit, note}], tables {name: {columns [(name, unit)],
     column_ids, data {column: numpy array or list}}}, notes). Units are those of the report (km,
     km/s, deg, s); the ids are the machine ids of summary.json (docs/report-ids.md).
+    """
+def run_case_settings(case: CaseSettings) -> dict:
+    """
+    Runs a loaded (and possibly changed) CaseSettings and returns its report (see run_case); the
+    settings are checked as a case file's (InvalidInputError).
     """
 def run_case_text(yaml_text: str, name: str = '<python>') -> dict:
     """

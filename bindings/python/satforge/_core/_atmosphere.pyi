@@ -63,19 +63,32 @@ class SpaceWeather:
         """
 class AtmosphereSettings:
     """
-    An atmosphere model and its parameters (a case's environment).
+    An atmosphere model and its parameters, as a case
+    file's environment.atmosphere: model (one of model_names), rho0 [kg/m^3], h0 [m] and scale_height
+    [m] of simple_exponential, harris_priester_exponent (cos^n, default 4).
     """
-    def __init__(self) -> None:
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Every attribute may be given by keyword: model, rho0, h0, scale_height, harris_priester_exponent.
+        """
+    def __repr__(self) -> str:
         ...
     @property
     def h0(self) -> float:
-        ...
+        """
+        simple_exponential: reference height [m].
+        """
     @h0.setter
     def h0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def harris_priester_exponent(self) -> float:
-        ...
+        """
+        harris_priester: the cosine exponent n.
+        """
     @harris_priester_exponent.setter
     def harris_priester_exponent(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -89,13 +102,17 @@ class AtmosphereSettings:
         ...
     @property
     def rho0(self) -> float:
-        ...
+        """
+        simple_exponential: density at h0 [kg/m^3].
+        """
     @rho0.setter
     def rho0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def scale_height(self) -> float:
-        ...
+        """
+        simple_exponential: [m].
+        """
     @scale_height.setter
     def scale_height(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
