@@ -21,7 +21,7 @@
 #include "space_weather_source.hpp"
 #include "satforge/atmosphere/atmosphere_factory.hpp"
 #include "satforge/atmosphere/nrlmsise00_indices.hpp"
-#include "satforge/atmosphere/utc_day_clock.hpp"
+#include "satforge/atmosphere/nrlmsise00_series.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/frames/geodetic.hpp"
 
@@ -118,10 +118,7 @@ constexpr const char* msis_names[12] = {"he", "o", "n2", "o2", "ar", "h", "n", "
 struct msis_request {
   epoch start;
   values seconds, altitude, latitude, longitude, local_solar_time;
-  nrlmsise00_conditions constant;  ///< the constant indices (unless space_weather)
-  std::shared_ptr<space_weather_source> space_weather;
-  bool history = false;
-  nrlmsise00_switches switches;
+  std::optional<nrlmsise00_series> series;  ///< the model with the call's indices and switches
 };
 
 msis_request make_request(const epoch& start, double f107, double f107a, double ap,
@@ -130,62 +127,37 @@ msis_request make_request(const epoch& start, double f107, double f107a, double 
                           const std::optional<bool>& use_ap_history, const std::optional<std::vector<int>>& switches) {
   msis_request r;
   r.start = start;
+  nrlmsise00_series_inputs in;
   if (switches) {
     if (switches->size() != 24) throw invalid_input("switches: expected 24 values (index 0 unused), got " + std::to_string(switches->size()));
-    for (std::size_t i = 0; i < 24; ++i) r.switches.sw[i] = (*switches)[i];
+    for (std::size_t i = 0; i < 24; ++i) in.switches.sw[i] = (*switches)[i];
   }
   // Constant indices, or the provider's at each instant.
-  r.constant.f107 = f107;
-  r.constant.f107a = f107a;
-  r.constant.ap = ap;
+  in.constant.f107 = f107;
+  in.constant.f107a = f107a;
+  in.constant.ap = ap;
   if (ap_history) {
     if (space_weather) throw invalid_input("ap_history: give either constant indices or space_weather, not both");
     if (ap_history->size() != 7) throw invalid_input("ap_history: expected 7 values, got " + std::to_string(ap_history->size()));
-    for (std::size_t i = 0; i < 7; ++i) r.constant.ap_history[i] = (*ap_history)[i];
-    r.constant.use_ap_history = true;
+    for (std::size_t i = 0; i < 7; ++i) in.constant.ap_history[i] = (*ap_history)[i];
+    in.constant.use_ap_history = true;
   }
-  r.constant.validate();
-  if (space_weather) (void)space_weather->cssi();  // a JB2008 source: the error naming it
-  r.space_weather = space_weather;
-  // From a file the 3-hourly history by default (as the factory), else the daily Ap.
-  r.history = space_weather ? use_ap_history.value_or(space_weather->settings.kind == space_weather_settings::source::file)
-                            : r.constant.use_ap_history;
-  if (r.history) r.switches.sw[9] = -1;
-  r.switches.validate();
+  in.constant.validate();
+  if (space_weather) {
+    (void)space_weather->cssi();  // a JB2008 source: the error naming it
+    in.provider = space_weather->provider();
+    // From a file the 3-hourly history by default (as the factory), else the daily Ap.
+    in.provider_history = use_ap_history.value_or(space_weather->settings.kind == space_weather_settings::source::file);
+  }
+  r.series.emplace(detail::shipped_nrlmsise00(), start, std::move(in));  // checks the switches
   return r;
 }
 
-/// Evaluates the n points of `r` into out[k][i] (k in the order of msis_names). The
-/// date-and-indices terms are prepared once per UTC day (and, with the Ap history from a
-/// provider, per 3-hour interval): every point of that day or interval shares them.
-void run_msis(const msis_request& r, std::size_t n, double* const* out) {
-  static const auto model = detail::shipped_nrlmsise00();
-  std::map<long, nrlmsise00_prepared> prepared;
-  utc_day_clock clock;
-  long last_key = -1;
-  const nrlmsise00_prepared* current = nullptr;
+/// Evaluates the n points of `r` into out[k][i] (k in the order of msis_names), the
+/// date-and-indices terms prepared once per UTC day or 3-hour interval (nrlmsise00_series).
+void run_msis(msis_request& r, std::size_t n, double* const* out) {
   for (std::size_t i = 0; i < n; ++i) {
-    const utc_day_position day = clock.locate(r.start, r.seconds[i]);
-    const double seconds_of_day = day.seconds_of_day;
-    const nrlmsise00_point p{seconds_of_day, r.altitude[i], r.latitude[i], r.longitude[i], r.local_solar_time[i]};
-    long key = static_cast<long>(day.mjd) * 8;
-    if (r.space_weather && r.history) key += std::min(7L, static_cast<long>(seconds_of_day / 10800.0));
-    if (key != last_key) {
-      auto it = prepared.find(key);
-      if (it == prepared.end()) {
-        nrlmsise00_conditions c = r.constant;
-        if (r.space_weather) {
-          c = nrlmsise00_conditions_at(*r.space_weather->provider(), r.start + r.seconds[i]);
-          c.use_ap_history = r.history;
-        } else {
-          c.day_of_year = day.day_of_year;
-        }
-        it = prepared.emplace(key, model->prepare(c, r.switches)).first;
-      }
-      current = &it->second;
-      last_key = key;
-    }
-    const nrlmsise00_output o = model->evaluate(*current, p);
+    const nrlmsise00_output o = r.series->at(r.seconds[i], r.altitude[i], r.latitude[i], r.longitude[i], r.local_solar_time[i]);
     const double v[12] = {o.he, o.o, o.n2, o.o2, o.ar, o.h, o.n, o.anomalous_o, o.density,
                           o.density_with_anomalous_o, o.exospheric_temperature, o.temperature};
     for (int k = 0; k < 12; ++k) out[k][i] = v[k];

@@ -172,7 +172,7 @@ void bind_attitude(py::module_& m) {
         attitude_profile_settings profile;
         profile.profile = parse_attitude_profile(attitude);
         profile.sun_axis = sun_axis;
-        if (sun_axis.normalized().cross(profile.secondary_axis).norm() < 1e-6) profile.secondary_axis = vec3::UnitY();
+        profile.secondary_axis = default_secondary_axis(sun_axis);
         torque_spacecraft sc{panels, mass, residual_dipole};
         torque_environment env;
         if (!atmosphere.empty()) {

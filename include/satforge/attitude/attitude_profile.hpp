@@ -49,9 +49,17 @@ struct attitude_profile_settings {
   mat3 inertial_body_to_gcrf = mat3::Identity();
   /// sun_pointing: the body axis that points at the Sun (unit or any non-zero length).
   vec3 sun_axis = vec3::UnitZ();
-  /// sun_pointing: the body axis held towards GCRF north (not parallel to sun_axis).
+  /// sun_pointing: the body axis held towards GCRF north (not parallel to sun_axis; see
+  /// default_secondary_axis).
   vec3 secondary_axis = vec3::UnitX();
 };
+
+/// The secondary axis of a sun_pointing profile when none is chosen: body x, or body y when
+/// `sun_axis` is within 1e-6 rad of +-x (the TRIAD needs two axes that are not parallel). Case
+/// files (disturbance_torques.attitude) and Python's torque_history use it.
+inline vec3 default_secondary_axis(const vec3& sun_axis) {
+  return sun_axis.normalized().cross(vec3::UnitX()).norm() < 1e-6 ? vec3::UnitY() : vec3::UnitX();
+}
 
 /// The rotation that takes body primary/secondary directions to reference ones (TRIAD, Markley
 /// & Crassidis 2014, sec. 5.2.1): the result R satisfies R b1^ = r1^ exactly and R b2 is as close

@@ -122,3 +122,21 @@ TEST_CASE("attitude profiles: nadir is CCSDS LVLH, Sun pointing points the chose
   CHECK(parse_attitude_profile("lvlh") == attitude_profile::nadir);
   CHECK_THROWS_AS(parse_attitude_profile("spin"), invalid_input);
 }
+
+TEST_CASE("attitude profiles: the default secondary axis is x, y for a sun axis along x", "[attitude][profile]") {
+  // The TRIAD needs the two body axes not parallel (Markley & Crassidis 2014, sec. 5.2.1).
+  CHECK(default_secondary_axis(vec3::UnitZ()) == vec3::UnitX());
+  CHECK(default_secondary_axis(vec3(0.0, -2.0, 0.0)) == vec3::UnitX());
+  CHECK(default_secondary_axis(vec3::UnitX()) == vec3::UnitY());
+  CHECK(default_secondary_axis(vec3(-3.0, 0.0, 0.0)) == vec3::UnitY());
+  CHECK(default_secondary_axis(vec3(1.0, 1e-7, 0.0)) == vec3::UnitY());  // within 1e-6 rad of x
+  CHECK(default_secondary_axis(vec3(1.0, 1e-5, 0.0)) == vec3::UnitX());  // 1e-5 rad away: x will do
+  // A sun-pointing profile with +x to the Sun works with it (x as secondary would throw).
+  attitude_profile_settings sun;
+  sun.profile = attitude_profile::sun_pointing;
+  sun.sun_axis = vec3::UnitX();
+  CHECK_THROWS_AS(body_to_gcrf(sun, {vec3(7000e3, 0, 0), vec3(0, 7.5e3, 0)}, vec3(1e11, 5e10, 2e10)), invalid_input);
+  sun.secondary_axis = default_secondary_axis(sun.sun_axis);
+  const mat3 m = body_to_gcrf(sun, {vec3(7000e3, 0, 0), vec3(0, 7.5e3, 0)}, vec3(1e11, 5e10, 2e10));
+  CHECK((m.transpose() * m - mat3::Identity()).norm() < 1e-14);
+}
