@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "numpy_arrays.hpp"
 #include "settings_class.hpp"
 #include "space_weather_source.hpp"
 #include "satforge/atmosphere/atmosphere_factory.hpp"
@@ -27,32 +28,6 @@
 
 namespace satforge::python {
 namespace {
-
-using input_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-/// A flat input of n values or one value for all.
-struct values {
-  const double* data = nullptr;
-  std::size_t size = 0;
-  double operator[](std::size_t i) const { return data[size == 1 ? 0 : i]; }
-};
-
-/// The common length of `arrays` (each of that length or 1); invalid_input naming them otherwise.
-std::size_t common_length(const std::vector<std::pair<const char*, const input_array*>>& arrays) {
-  std::size_t n = 1;
-  for (const auto& [name, a] : arrays) {
-    if (a->ndim() != 1) throw invalid_input(std::string(name) + ": expected a flat array");
-    const auto k = static_cast<std::size_t>(a->shape(0));
-    if (k == 0) return 0;
-    if (k != 1 && n != 1 && k != n) {
-      throw invalid_input(std::string(name) + ": length " + std::to_string(k) + " does not match " + std::to_string(n));
-    }
-    if (k != 1) n = k;
-  }
-  return n;
-}
-
-values view(const input_array& a) { return {a.data(), static_cast<std::size_t>(a.shape(0))}; }
 
 space_weather_settings file_settings(const std::string& path, bool fallback, const std::optional<double>& predicted_ap) {
   space_weather_settings s;
@@ -171,11 +146,12 @@ py::dict nrlmsise00_arrays(const epoch& start, const input_array& seconds, const
                            const std::shared_ptr<space_weather_source>& space_weather,
                            const std::optional<bool>& use_ap_history,
                            const std::optional<std::vector<int>>& switches) {
-  const std::size_t n = common_length({{"seconds", &seconds}, {"altitude", &altitude}, {"latitude", &latitude},
-                                       {"longitude", &longitude}, {"local_solar_time", &local_solar_time}});
+  const broadcast points("", {{"seconds", seconds}, {"altitude", altitude}, {"latitude", latitude},
+                               {"longitude", longitude}, {"local_solar_time", local_solar_time}}, /*empty_allowed=*/true);
+  const std::size_t n = points.size();
   msis_request r = make_request(start, f107, f107a, ap, ap_history, space_weather, use_ap_history, switches);
-  r.seconds = view(seconds), r.altitude = view(altitude), r.latitude = view(latitude), r.longitude = view(longitude);
-  r.local_solar_time = view(local_solar_time);
+  r.seconds = points.view(0), r.altitude = points.view(1), r.latitude = points.view(2), r.longitude = points.view(3);
+  r.local_solar_time = points.view(4);
   std::vector<py::array_t<double>> out;
   double* o[12];
   for (int k = 0; k < 12; ++k) {
@@ -313,7 +289,7 @@ the static methods; a file is read once, when the source is made.)doc")
   m.def(
       "_exponential",
       [](const input_array& altitude) {
-        const values h = view(altitude);
+        const values h = values_of(altitude);
         py::array_t<double> out(static_cast<py::ssize_t>(h.size));
         double* o = out.mutable_data();
         {
@@ -327,7 +303,7 @@ the static methods; a file is read once, when the source is made.)doc")
   m.def(
       "_us1976",
       [](const input_array& altitude) {
-        const values h = view(altitude);
+        const values h = values_of(altitude);
         const us_standard_atmosphere_1976& model = us1976_model();
         constexpr const char* names[10] = {"temperature", "pressure", "density", "mean_molecular_weight", "n2",
                                            "o",           "o2",       "ar",      "he",                    "h"};
@@ -370,10 +346,11 @@ file's environment.atmosphere: model (one of model_names), rho0 [kg/m^3], h0 [m]
       [](const atmosphere_settings& settings, const std::shared_ptr<space_weather_source>& space_weather,
          const epoch& start, const input_array& seconds, const input_array& altitude, const input_array& latitude,
          const input_array& longitude) {
-        const std::size_t n = common_length({{"seconds", &seconds}, {"altitude", &altitude}, {"latitude", &latitude},
-                                             {"longitude", &longitude}});
+        const broadcast points("", {{"seconds", seconds}, {"altitude", altitude}, {"latitude", latitude},
+                                     {"longitude", longitude}}, /*empty_allowed=*/true);
+        const std::size_t n = points.size();
         const shared_atmosphere model = cached_atmosphere(settings, space_weather);
-        const values s = view(seconds), h = view(altitude), la = view(latitude), lo = view(longitude);
+        const values s = points.view(0), h = points.view(1), la = points.view(2), lo = points.view(3);
         py::array_t<double> out(static_cast<py::ssize_t>(n));
         double* o = out.mutable_data();
         {

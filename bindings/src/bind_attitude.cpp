@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "numpy_arrays.hpp"
 #include "satforge/actuators/detumbling.hpp"
 #include "satforge/actuators/magnetorquer_sizing.hpp"
 #include "satforge/actuators/reaction_wheel_sizing.hpp"
@@ -142,14 +143,10 @@ void bind_attitude(py::module_& m) {
       .def_readonly("cyclic_momentum", &torque_statistics::cyclic_momentum, "half peak-to-peak [N m s]");
   m.def(
       "torque_statistics",
-      [](const std::vector<double>& times, const py::array_t<double, py::array::c_style | py::array::forcecast>& torques,
-         double period) {
-        if (torques.ndim() != 2 || torques.shape(1) != 3) {
-          throw invalid_input("torque_statistics: torques: expected an array of shape (N, 3)");
-        }
-        std::vector<vec3> t(static_cast<std::size_t>(torques.shape(0)));
-        const double* d = torques.data();
-        for (std::size_t i = 0; i < t.size(); ++i) t[i] = vec3(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
+      [](const std::vector<double>& times, const input_array& torques, double period) {
+        const rows_view rows = rows_of(torques, 3, "torque_statistics: torques");
+        std::vector<vec3> t(static_cast<std::size_t>(rows.count));
+        for (std::size_t i = 0; i < t.size(); ++i) t[i] = rows.vector(static_cast<py::ssize_t>(i));
         return compute_torque_statistics(times, t, period);
       },
       py::arg("times"), py::arg("torques"), py::arg("period"),
@@ -157,18 +154,17 @@ void bind_attitude(py::module_& m) {
 
   m.def(
       "torque_history",
-      [](const std::vector<epoch>& epochs, const py::array_t<double, py::array::c_style | py::array::forcecast>& states,
+      [](const std::vector<epoch>& epochs, const input_array& states,
          const std::vector<panel>& panels, const mass_properties& mass, const std::string& attitude,
          const vec3& sun_axis, const vec3& residual_dipole, const std::string& atmosphere, bool field,
          double solar_pressure, bool eclipse, double gm) {
-        if (states.ndim() != 2 || states.shape(1) != 6 || static_cast<std::size_t>(states.shape(0)) != epochs.size()) {
-          throw invalid_input("torque_history: states: expected an array of shape (N, 6) for N epochs (GCRF, m and m/s)");
+        const rows_view rows = rows_of(states, 6, "torque_history: states (GCRF, m and m/s)");
+        if (static_cast<std::size_t>(rows.count) != epochs.size()) {
+          throw invalid_input("torque_history: states: " + std::to_string(rows.count) + " rows for " +
+                              std::to_string(epochs.size()) + " epochs (expected one state per epoch)");
         }
         std::vector<cartesian_state> s(epochs.size());
-        const double* d = states.data();
-        for (std::size_t i = 0; i < s.size(); ++i) {
-          s[i] = {vec3(d[6 * i], d[6 * i + 1], d[6 * i + 2]), vec3(d[6 * i + 3], d[6 * i + 4], d[6 * i + 5])};
-        }
+        for (std::size_t i = 0; i < s.size(); ++i) s[i] = rows.state(static_cast<py::ssize_t>(i));
         attitude_profile_settings profile;
         profile.profile = parse_attitude_profile(attitude);
         profile.sun_axis = sun_axis;
@@ -189,21 +185,13 @@ void bind_attitude(py::module_& m) {
           py::gil_scoped_release release;
           h = compute_torque_history(epochs, s, profile, sc, env);
         }
-        auto rows = [](const std::vector<vec3>& v) {
-          py::array_t<double> a({static_cast<py::ssize_t>(v.size()), py::ssize_t{3}});
-          double* o = a.mutable_data();
-          for (std::size_t i = 0; i < v.size(); ++i) {
-            for (int j = 0; j < 3; ++j) o[3 * i + static_cast<std::size_t>(j)] = v[i][j];
-          }
-          return a;
-        };
         py::dict out;
         out["times"] = py::array_t<double>(static_cast<py::ssize_t>(h.times.size()), h.times.data());
-        out["aerodynamic"] = rows(h.aerodynamic);
-        out["solar_radiation"] = rows(h.solar_radiation);
-        out["gravity_gradient"] = rows(h.gravity_gradient);
-        out["magnetic"] = rows(h.magnetic);
-        out["total"] = rows(h.total);
+        out["aerodynamic"] = rows_array(h.aerodynamic);
+        out["solar_radiation"] = rows_array(h.solar_radiation);
+        out["gravity_gradient"] = rows_array(h.gravity_gradient);
+        out["magnetic"] = rows_array(h.magnetic);
+        out["total"] = rows_array(h.total);
         out["density"] = py::array_t<double>(static_cast<py::ssize_t>(h.density.size()), h.density.data());
         out["sunlit_fraction"] =
             py::array_t<double>(static_cast<py::ssize_t>(h.sunlit_fraction.size()), h.sunlit_fraction.data());

@@ -5,11 +5,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "bindings.hpp"
+#include "numpy_arrays.hpp"
 #include "satforge/bodies/analytic_ephemeris.hpp"
 #include "satforge/bodies/jpl_ephemeris.hpp"
 #include "satforge/bodies/shadow.hpp"
@@ -18,8 +18,6 @@
 
 namespace satforge::python {
 namespace {
-
-using input_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 /// One Epoch, or a sequence of them; `single` tells which.
 struct epochs_arg {
@@ -37,7 +35,7 @@ template <int Width, class F>
 py::array_t<double> over_epochs(const py::object& when, F&& f) {
   const epochs_arg e = epochs_of(when);
   const auto n = static_cast<py::ssize_t>(e.list.size());
-  py::array_t<double> out(e.single ? std::vector<py::ssize_t>{Width} : std::vector<py::ssize_t>{n, Width});
+  py::array_t<double> out = rows_output(n, Width, e.single);
   double* o = out.mutable_data();
   {
     py::gil_scoped_release release;
@@ -46,52 +44,21 @@ py::array_t<double> over_epochs(const py::object& when, F&& f) {
   return out;
 }
 
-void store(const vec3& r, double* o) {
-  for (int j = 0; j < 3; ++j) o[j] = r[j];
-}
-void store(const cartesian_state& s, double* o) {
-  for (int j = 0; j < 3; ++j) {
-    o[j] = s.r[j];
-    o[j + 3] = s.v[j];
-  }
-}
-
-/// Rows of a (3,) or (N, 3) array.
-struct rows3 {
-  const double* data = nullptr;
-  py::ssize_t count = 0;
-  bool single = false;
-};
-
-rows3 rows_of(const input_array& a, const char* what) {
-  if (a.ndim() == 1 && a.shape(0) == 3) return {a.data(), 1, true};
-  if (a.ndim() == 2 && a.shape(1) == 3) return {a.data(), a.shape(0), false};
-  std::ostringstream m;
-  m << what << ": expected an array of shape (3,) or (N, 3), got shape (";
-  for (py::ssize_t d = 0; d < a.ndim(); ++d) m << (d ? ", " : "") << a.shape(d);
-  m << ")";
-  throw invalid_input(m.str());
-}
-
 /// Applies a shadow function to satellite and Sun positions, row by row (a single Sun row is
 /// used for every satellite row). Returns a float for single rows, else an (N,) array.
 template <class F>
 py::object shadow_rows(const input_array& r_sat, const input_array& r_sun, F&& f) {
-  const rows3 sat = rows_of(r_sat, "r_sat");
-  const rows3 sun = rows_of(r_sun, "r_sun");
+  const rows_view sat = rows_of(r_sat, 3, "r_sat");
+  const rows_view sun = rows_of(r_sun, 3, "r_sun");
   if (sun.count != 1 && sun.count != sat.count)
     throw invalid_input("r_sun: " + std::to_string(sun.count) + " rows for " + std::to_string(sat.count) +
                         " satellite rows (give one row, or one per satellite row)");
-  auto at = [](const rows3& r, py::ssize_t i) {
-    const double* p = r.data + 3 * (r.count == 1 ? 0 : i);
-    return vec3(p[0], p[1], p[2]);
-  };
-  if (sat.single && sun.single) return py::float_(f(at(sat, 0), at(sun, 0)));
+  if (sat.single && sun.single) return py::float_(f(sat.vector(0), sun.vector(0)));
   py::array_t<double> out(std::vector<py::ssize_t>{sat.count});
   double* o = out.mutable_data();
   {
     py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < sat.count; ++i) o[i] = f(at(sat, i), at(sun, i));
+    for (py::ssize_t i = 0; i < sat.count; ++i) o[i] = f(sat.vector(i), sun.vector(i));
   }
   return std::move(out);
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "numpy_arrays.hpp"
 #include "satforge/core/constants.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/elements/anomalies.hpp"
@@ -17,42 +18,6 @@
 
 namespace satforge::python {
 namespace {
-
-using input_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-cartesian_state state_of(const double* row) {
-  return {vec3(row[0], row[1], row[2]), vec3(row[3], row[4], row[5])};
-}
-
-void store(const cartesian_state& state, double* row) {
-  for (int j = 0; j < 3; ++j) {
-    row[j] = state.r[j];
-    row[j + 3] = state.v[j];
-  }
-}
-
-/// Applies `convert` (6 doubles in, 6 out) to every row of a (6,) or (N, 6) array, with the GIL
-/// released; the result has the input's shape.
-template <class Convert>
-py::array_t<double> map_rows(const input_array& input, const char* what, Convert&& convert) {
-  const bool single = input.ndim() == 1 && input.shape(0) == 6;
-  if (!single && !(input.ndim() == 2 && input.shape(1) == 6)) {
-    std::ostringstream message;
-    message << what << ": expected an array of shape (6,) or (N, 6), got shape (";
-    for (py::ssize_t d = 0; d < input.ndim(); ++d) message << (d ? ", " : "") << input.shape(d);
-    message << ")";
-    throw invalid_input(message.str());
-  }
-  const py::ssize_t rows = single ? 1 : input.shape(0);
-  py::array_t<double> output(single ? std::vector<py::ssize_t>{6} : std::vector<py::ssize_t>{rows, 6});
-  const double* in = input.data();
-  double* out = output.mutable_data();
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < rows; ++i) convert(in + 6 * i, out + 6 * i);
-  }
-  return output;
-}
 
 keplerian_elements keplerian_of(const double* row) { return {row[0], row[1], row[2], row[3], row[4], row[5]}; }
 
@@ -66,19 +31,6 @@ py::array_t<double> as_array(const keplerian_elements& k) {
   py::array_t<double> out(std::vector<py::ssize_t>{6});
   store(k, out.mutable_data());
   return out;
-}
-
-py::array_t<double> as_array(const cartesian_state& state) {
-  py::array_t<double> out(std::vector<py::ssize_t>{6});
-  store(state, out.mutable_data());
-  return out;
-}
-
-cartesian_state single_state(const input_array& state, const char* what) {
-  if (!(state.ndim() == 1 && state.shape(0) == 6)) {
-    throw invalid_input(std::string(what) + ": expected a state of shape (6,) [m, m/s]");
-  }
-  return state_of(state.data());
 }
 
 constexpr const char* gm_doc = "gm: gravitational parameter [m^3/s^2] (default: EGM96 Earth, 3.986004415e14).";
@@ -113,11 +65,11 @@ void bind_elements(py::module_& m) {
                   "Elements from a [m] (a > 0 for e < 1, a < 0 for e > 1; e = 1 is rejected), angles [rad].")
       .def_static(
           "from_state",
-          [](const input_array& state, double gm) { return cartesian_to_keplerian(single_state(state, "from_state"), gm); },
+          [](const input_array& state, double gm) { return cartesian_to_keplerian(state_of(state, "from_state"), gm); },
           py::arg("state"), py::arg("gm") = earth_gm,
           (std::string("Elements of a state [x, y, z, vx, vy, vz] (m, m/s). ") + gm_doc).c_str())
       .def(
-          "to_state", [](const keplerian_elements& k, double gm) { return as_array(keplerian_to_cartesian(k, gm)); },
+          "to_state", [](const keplerian_elements& k, double gm) { return state_array(keplerian_to_cartesian(k, gm)); },
           py::arg("gm") = earth_gm, (std::string("The state [m, m/s] as a (6,) array. ") + gm_doc).c_str())
       .def("to_array", [](const keplerian_elements& k) { return as_array(k); },
            "[p, e, i, raan, argp, nu] as a (6,) array (m, -, rad).")
@@ -133,7 +85,7 @@ void bind_elements(py::module_& m) {
   m.def(
       "cartesian_to_keplerian",
       [](const input_array& states, double gm) {
-        return map_rows(states, "cartesian_to_keplerian",
+        return map_rows(states, 6, "cartesian_to_keplerian",
                         [gm](const double* in, double* out) { store(cartesian_to_keplerian(state_of(in), gm), out); });
       },
       py::arg("states"), py::arg("gm") = earth_gm,
@@ -146,7 +98,7 @@ void bind_elements(py::module_& m) {
   m.def(
       "keplerian_to_cartesian",
       [](const input_array& elements, double gm) {
-        return map_rows(elements, "keplerian_to_cartesian",
+        return map_rows(elements, 6, "keplerian_to_cartesian",
                         [gm](const double* in, double* out) { store(keplerian_to_cartesian(keplerian_of(in), gm), out); });
       },
       py::arg("elements"), py::arg("gm") = earth_gm,
@@ -171,7 +123,7 @@ void bind_elements(py::module_& m) {
   m.def(
       "rv2coe_auxiliary_angles",
       [](const input_array& state, double gm) {
-        const auxiliary_angles a = rv2coe_auxiliary_angles(single_state(state, "rv2coe_auxiliary_angles"), gm);
+        const auxiliary_angles a = rv2coe_auxiliary_angles(state_of(state, "rv2coe_auxiliary_angles"), gm);
         return py::make_tuple(a.argument_of_latitude, a.true_longitude_of_periapsis, a.true_longitude);
       },
       py::arg("state"), py::arg("gm") = earth_gm,
@@ -243,7 +195,7 @@ void bind_elements(py::module_& m) {
   m.def(
       "cartesian_to_equinoctial",
       [](const input_array& states, double gm, int factor) {
-        return map_rows(states, "cartesian_to_equinoctial", [gm, factor](const double* in, double* out) {
+        return map_rows(states, 6, "cartesian_to_equinoctial", [gm, factor](const double* in, double* out) {
           const equinoctial_elements eq = cartesian_to_equinoctial(state_of(in), gm, factor);
           const double values[] = {eq.semi_major_axis, eq.h, eq.k, eq.p, eq.q, eq.mean_longitude};
           std::copy(values, values + 6, out);
@@ -257,7 +209,7 @@ void bind_elements(py::module_& m) {
   m.def(
       "equinoctial_to_cartesian",
       [](const input_array& elements, double gm, int factor) {
-        return map_rows(elements, "equinoctial_to_cartesian", [gm, factor](const double* in, double* out) {
+        return map_rows(elements, 6, "equinoctial_to_cartesian", [gm, factor](const double* in, double* out) {
           store(equinoctial_to_cartesian({in[0], in[1], in[2], in[3], in[4], in[5], factor}, gm), out);
         });
       },
@@ -268,7 +220,7 @@ void bind_elements(py::module_& m) {
   m.def(
       "cartesian_to_modified_equinoctial",
       [](const input_array& states, double gm) {
-        return map_rows(states, "cartesian_to_modified_equinoctial", [gm](const double* in, double* out) {
+        return map_rows(states, 6, "cartesian_to_modified_equinoctial", [gm](const double* in, double* out) {
           const modified_equinoctial_elements e = cartesian_to_modified_equinoctial(state_of(in), gm);
           const double values[] = {e.semi_latus_rectum, e.f, e.g, e.h, e.k, e.true_longitude};
           std::copy(values, values + 6, out);
@@ -282,7 +234,7 @@ void bind_elements(py::module_& m) {
   m.def(
       "modified_equinoctial_to_cartesian",
       [](const input_array& elements, double gm) {
-        return map_rows(elements, "modified_equinoctial_to_cartesian", [gm](const double* in, double* out) {
+        return map_rows(elements, 6, "modified_equinoctial_to_cartesian", [gm](const double* in, double* out) {
           store(modified_equinoctial_to_cartesian({in[0], in[1], in[2], in[3], in[4], in[5]}, gm), out);
         });
       },

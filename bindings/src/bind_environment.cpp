@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "numpy_arrays.hpp"
 #include "satforge/atmosphere/atmosphere_factory.hpp"
 #include "satforge/atmosphere/space_weather.hpp"
 #include "satforge/core/errors.hpp"
@@ -26,29 +27,6 @@
 
 namespace satforge::python {
 namespace {
-
-using input_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-/// f applied to each element of `x` (a scalar gives a float, an array the same shape); the GIL is
-/// released while computing. Exceptions propagate (invalid_input -> InvalidInputError).
-template <class F>
-py::object map_values(const input_array& x, F&& f) {
-  if (x.ndim() == 0) return py::float_(f(*x.data()));
-  py::array_t<double> out(std::vector<py::ssize_t>(x.shape(), x.shape() + x.ndim()));
-  const double* in = x.data();
-  double* o = out.mutable_data();
-  const py::ssize_t n = x.size();
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < n; ++i) o[i] = f(in[i]);
-  }
-  return std::move(out);
-}
-
-vec3 vec3_of(const input_array& a, const char* what) {
-  if (!(a.ndim() == 1 && a.shape(0) == 3)) throw invalid_input(std::string(what) + ": expected a vector of shape (3,)");
-  return vec3(a.data()[0], a.data()[1], a.data()[2]);
-}
 
 single_wall_target wall_of(double thickness, double density, double brinell_hardness, double sound_speed, double k) {
   single_wall_target t;
@@ -187,9 +165,7 @@ void bind_environment(py::module_& m) {
       "atomic_oxygen_exposure",
       [](const input_array& state, const epoch& state_epoch, const epoch& start, double duration, double step,
          const py::dict& space_weather, const std::string& surface, const py::object& normal, bool thermal) {
-        const input_array s = state;
-        if (!(s.ndim() == 1 && s.shape(0) == 6)) throw invalid_input("atomic_oxygen_exposure: expected a state of shape (6,)");
-        const cartesian_state s0{vec3(s.data()[0], s.data()[1], s.data()[2]), vec3(s.data()[3], s.data()[4], s.data()[5])};
+        const cartesian_state s0 = state_of(state, "atomic_oxygen_exposure");
         space_weather_settings w;
         if (space_weather.contains("monthly_f107")) {
           w.kind = space_weather_settings::source::monthly_table;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "numpy_arrays.hpp"
 #include "enum_arg.hpp"
 #include "satforge/core/constants.hpp"
 #include "satforge/core/errors.hpp"
@@ -20,29 +21,9 @@
 namespace satforge::python {
 namespace {
 
-using array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using array = input_array;
 using frame_arg = enum_arg<frame_id, &parse_frame_id>;
 using local_arg = enum_arg<local_frame, &parse_local_frame>;
-
-/// Rows of a (width,) or (N, width) array; `single` tells whether the input was one vector.
-struct rows_view {
-  const double* data = nullptr;
-  py::ssize_t count = 0;
-  bool single = false;
-};
-
-rows_view rows_of(const array& a, py::ssize_t width, const char* what) {
-  if (a.ndim() == 1 && a.shape(0) == width) return {a.data(), 1, true};
-  if (a.ndim() == 2 && a.shape(1) == width) return {a.data(), a.shape(0), false};
-  throw invalid_input(std::string(what) + ": expected an array of shape (" + std::to_string(width) + ",) or (N, " +
-                      std::to_string(width) + "), got ndim " + std::to_string(a.ndim()));
-}
-
-array shaped_like(const rows_view& v, py::ssize_t width) {
-  const std::vector<py::ssize_t> shape = v.single ? std::vector<py::ssize_t>{width}
-                                                  : std::vector<py::ssize_t>{v.count, width};
-  return array(shape);
-}
 
 /// The instants of a call: one Epoch for all rows, or a sequence of N epochs (one per row).
 std::vector<epoch> epochs_for(const py::object& when, py::ssize_t count) {
@@ -75,23 +56,16 @@ array transform_rows(const array& values, frame_id from, frame_id to, const py::
   const rows_view in = rows_of(values, width, "positions (N, 3) or states (N, 6)");
   const std::vector<epoch> t = epochs_for(when, in.count);
   const std::vector<eop_values> e = eop_for(eop, t);
-  array out = shaped_like(in, width);
+  array out = rows_like(in);
   double* o = out.mutable_data();
   {
     py::gil_scoped_release release;
     for (py::ssize_t i = 0; i < in.count; ++i) {
-      const double* row = in.data + i * width;
       const std::size_t k = static_cast<std::size_t>(i);
       if (states) {
-        const cartesian_state s{vec3(row[0], row[1], row[2]), vec3(row[3], row[4], row[5])};
-        const cartesian_state r = transform(s, from, to, t[k], e[k]);
-        for (int j = 0; j < 3; ++j) {
-          o[i * 6 + j] = r.r[j];
-          o[i * 6 + 3 + j] = r.v[j];
-        }
+        store(transform(in.state(i), from, to, t[k], e[k]), o + 6 * i);
       } else {
-        const vec3 r = rotation_matrix(from, to, t[k], e[k]) * vec3(row[0], row[1], row[2]);
-        for (int j = 0; j < 3; ++j) o[i * 3 + j] = r[j];
+        store(vec3(rotation_matrix(from, to, t[k], e[k]) * in.vector(i)), o + 3 * i);
       }
     }
   }
@@ -176,12 +150,11 @@ void bind_frames(py::module_& m) {
       "itrf_to_geodetic",
       [](const array& r) {
         const rows_view in = rows_of(r, 3, "itrf_to_geodetic: positions [m]");
-        array out = shaped_like(in, 3);
+        array out = rows_like(in);
         double* o = out.mutable_data();
         py::gil_scoped_release release;
         for (py::ssize_t i = 0; i < in.count; ++i) {
-          const double* p = in.data + 3 * i;
-          const geodetic_coordinates g = itrf_to_geodetic(vec3(p[0], p[1], p[2]));
+          const geodetic_coordinates g = itrf_to_geodetic(in.vector(i));
           o[3 * i] = g.latitude;
           o[3 * i + 1] = g.longitude;
           o[3 * i + 2] = g.height;
@@ -195,13 +168,12 @@ void bind_frames(py::module_& m) {
       "geodetic_to_itrf",
       [](const array& lat_lon_h) {
         const rows_view in = rows_of(lat_lon_h, 3, "geodetic_to_itrf: [latitude, longitude, height]");
-        array out = shaped_like(in, 3);
+        array out = rows_like(in);
         double* o = out.mutable_data();
         py::gil_scoped_release release;
         for (py::ssize_t i = 0; i < in.count; ++i) {
-          const double* p = in.data + 3 * i;
-          const vec3 r = geodetic_to_itrf({p[0], p[1], p[2]});
-          for (int j = 0; j < 3; ++j) o[3 * i + j] = r[j];
+          const double* p = in.row(i);
+          store(geodetic_to_itrf({p[0], p[1], p[2]}), o + 3 * i);
         }
         return out;
       },
@@ -228,17 +200,11 @@ void bind_frames(py::module_& m) {
       "to_local_relative",
       [](local_arg f, const Eigen::Matrix<double, 6, 1>& chief, const array& deputies, double mu) {
         const rows_view in = rows_of(deputies, 6, "to_local_relative: deputy states");
-        array out = shaped_like(in, 6);
+        array out = rows_like(in);
         double* o = out.mutable_data();
         const cartesian_state c = state_of(chief);
         for (py::ssize_t i = 0; i < in.count; ++i) {
-          const double* d = in.data + 6 * i;
-          const cartesian_state rel =
-              to_local_relative(f.value, c, {vec3(d[0], d[1], d[2]), vec3(d[3], d[4], d[5])}, mu);
-          for (int j = 0; j < 3; ++j) {
-            o[6 * i + j] = rel.r[j];
-            o[6 * i + 3 + j] = rel.v[j];
-          }
+          store(to_local_relative(f.value, c, in.state(i), mu), o + 6 * i);
         }
         return out;
       },
@@ -249,17 +215,11 @@ void bind_frames(py::module_& m) {
       "from_local_relative",
       [](local_arg f, const Eigen::Matrix<double, 6, 1>& chief, const array& relative, double mu) {
         const rows_view in = rows_of(relative, 6, "from_local_relative: relative states");
-        array out = shaped_like(in, 6);
+        array out = rows_like(in);
         double* o = out.mutable_data();
         const cartesian_state c = state_of(chief);
         for (py::ssize_t i = 0; i < in.count; ++i) {
-          const double* d = in.data + 6 * i;
-          const cartesian_state s =
-              from_local_relative(f.value, c, {vec3(d[0], d[1], d[2]), vec3(d[3], d[4], d[5])}, mu);
-          for (int j = 0; j < 3; ++j) {
-            o[6 * i + j] = s.r[j];
-            o[6 * i + 3 + j] = s.v[j];
-          }
+          store(from_local_relative(f.value, c, in.state(i), mu), o + 6 * i);
         }
         return out;
       },

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "numpy_arrays.hpp"
 #include "satforge/atmosphere/jb2008.hpp"
 #include "satforge/atmosphere/jb2008_atmosphere.hpp"
 #include "satforge/core/errors.hpp"
@@ -18,78 +19,22 @@
 namespace satforge::python {
 namespace {
 
-using input_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-/// The six point inputs broadcast to a common size: each of size 1 or N; the result has the
-/// shape of the first input of size N (all of size 1: a scalar result).
-struct point_arrays {
-  std::array<input_array, 6> a;
-  std::size_t count = 1;
-  std::vector<py::ssize_t> shape;  // empty for scalars
-  bool scalar = true;
-
-  point_arrays(const py::object& mjd, const py::object& sun_ra, const py::object& sun_dec, const py::object& lon,
-               const py::object& lat, const py::object& alt) {
-    static const char* names[6] = {"mjd",       "sun_right_ascension", "sun_declination",
-                                   "longitude", "latitude",            "altitude"};
-    const py::object in[6] = {mjd, sun_ra, sun_dec, lon, lat, alt};
-    for (int k = 0; k < 6; ++k) {
-      a[k] = input_array::ensure(in[k]);
-      if (!a[k]) throw invalid_input(std::string("jb2008: ") + names[k] + " is not a number or an array of numbers");
-    }
-    for (int k = 0; k < 6; ++k) {
-      const auto n = static_cast<std::size_t>(a[k].size());
-      if (a[k].ndim() == 0 || n == 1) continue;
-      if (scalar) {
-        scalar = false;
-        count = n;
-        shape.assign(a[k].shape(), a[k].shape() + a[k].ndim());
-      } else if (n != count) {
-        std::ostringstream m;
-        m << "jb2008: " << names[k] << " has " << n << " values, the other arrays " << count
-          << " (give one value or one per point)";
-        throw invalid_input(m.str());
-      }
-    }
-    for (int k = 0; k < 6; ++k) {
-      if (a[k].size() == 0) throw invalid_input(std::string("jb2008: ") + names[k] + " is empty");
-    }
-  }
-
-  jb2008_point at(std::size_t i) const {
-    auto v = [&](int k) { return a[k].data()[a[k].size() == 1 ? 0 : i]; };
-    jb2008_point p;
-    p.mjd = v(0);
-    p.sun_right_ascension = v(1);
-    p.sun_declination = v(2);
-    p.longitude = v(3);
-    p.latitude = v(4);
-    p.altitude = v(5);
-    return p;
-  }
-};
-
-py::array_t<double> make_array(const point_arrays& p, py::ssize_t extra = 0) {
-  std::vector<py::ssize_t> shape = p.shape;
-  if (extra > 0) shape.push_back(extra);
-  return py::array_t<double>(shape);
+/// The six point inputs of jb2008 and jb2008_density broadcast (numbers or arrays of size 1 or N).
+broadcast point_inputs(const py::object& mjd, const py::object& sun_ra, const py::object& sun_dec, const py::object& lon,
+                       const py::object& lat, const py::object& alt) {
+  return broadcast("jb2008: ", {{"mjd", mjd}, {"sun_right_ascension", sun_ra}, {"sun_declination", sun_dec},
+                                {"longitude", lon}, {"latitude", lat}, {"altitude", alt}});
 }
 
-/// (3,) or (N, 3) positions.
-std::vector<vec3> positions_of(const input_array& r, bool& single) {
-  std::vector<vec3> out;
-  if (r.ndim() == 1 && r.shape(0) == 3) {
-    single = true;
-    out.emplace_back(r.data()[0], r.data()[1], r.data()[2]);
-    return out;
-  }
-  if (r.ndim() == 2 && r.shape(1) == 3) {
-    single = false;
-    const double* d = r.data();
-    for (py::ssize_t i = 0; i < r.shape(0); ++i) out.emplace_back(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
-    return out;
-  }
-  throw invalid_input("r_itrf: expected an array of shape (3,) or (N, 3)");
+jb2008_point point_at(const broadcast& p, std::size_t i) {
+  jb2008_point point;
+  point.mjd = p(0, i);
+  point.sun_right_ascension = p(1, i);
+  point.sun_declination = p(2, i);
+  point.longitude = p(3, i);
+  point.latitude = p(4, i);
+  point.altitude = p(5, i);
+  return point;
 }
 
 }  // namespace
@@ -124,15 +69,15 @@ exospheric temperature change [K] of the UTC hour (Bowman et al. 2008, AIAA 2008
       "jb2008_density",
       [](const py::object& mjd, const py::object& sun_ra, const py::object& sun_dec, const py::object& lon,
          const py::object& lat, const py::object& alt, const jb2008_indices& indices) -> py::object {
-        const point_arrays p(mjd, sun_ra, sun_dec, lon, lat, alt);
-        if (p.scalar) return py::float_(jb2008_density(p.at(0), indices));
-        py::array_t<double> out = make_array(p);
+        const broadcast p = point_inputs(mjd, sun_ra, sun_dec, lon, lat, alt);
+        if (p.scalar()) return py::float_(jb2008_density(point_at(p, 0), indices));
+        py::array_t<double> out = p.output();
         double* o = out.mutable_data();
         {
           py::gil_scoped_release release;
-          std::vector<jb2008_point> points(p.count);
-          for (std::size_t i = 0; i < p.count; ++i) points[i] = p.at(i);
-          jb2008_density(points.data(), p.count, indices, o);
+          std::vector<jb2008_point> points(p.size());
+          for (std::size_t i = 0; i < p.size(); ++i) points[i] = point_at(p, i);
+          jb2008_density(points.data(), p.size(), indices, o);
         }
         return std::move(out);
       },
@@ -151,17 +96,17 @@ below 90 km (naming the point's index).)doc");
       "jb2008",
       [](const py::object& mjd, const py::object& sun_ra, const py::object& sun_dec, const py::object& lon,
          const py::object& lat, const py::object& alt, const jb2008_indices& indices) {
-        const point_arrays p(mjd, sun_ra, sun_dec, lon, lat, alt);
-        py::array_t<double> rho = make_array(p), t_exo = make_array(p), t_inf = make_array(p), t = make_array(p);
-        py::array_t<double> n = make_array(p, 6);
+        const broadcast p = point_inputs(mjd, sun_ra, sun_dec, lon, lat, alt);
+        py::array_t<double> rho = p.output(), t_exo = p.output(), t_inf = p.output(), t = p.output();
+        py::array_t<double> n = p.output(6);
         double *o_rho = rho.mutable_data(), *o_exo = t_exo.mutable_data(), *o_inf = t_inf.mutable_data(),
                *o_t = t.mutable_data(), *o_n = n.mutable_data();
         {
           py::gil_scoped_release release;
-          for (std::size_t i = 0; i < p.count; ++i) {
+          for (std::size_t i = 0; i < p.size(); ++i) {
             jb2008_output r;
             try {
-              r = jb2008_evaluate(p.at(i), indices);
+              r = jb2008_evaluate(point_at(p, i), indices);
             } catch (const invalid_input& e) {
               throw invalid_input("point " + std::to_string(i) + ": " + e.what());
             } catch (const domain_error& e) {
@@ -175,17 +120,10 @@ below 90 km (naming the point's index).)doc");
           }
         }
         py::dict out;
-        if (p.scalar) {
-          out["density"] = py::float_(rho.data()[0]);
-          out["exospheric_temperature"] = py::float_(t_exo.data()[0]);
-          out["profile_exospheric_temperature"] = py::float_(t_inf.data()[0]);
-          out["temperature"] = py::float_(t.data()[0]);
-        } else {
-          out["density"] = rho;
-          out["exospheric_temperature"] = t_exo;
-          out["profile_exospheric_temperature"] = t_inf;
-          out["temperature"] = t;
-        }
+        out["density"] = scalar_or_array(rho, p.scalar());
+        out["exospheric_temperature"] = scalar_or_array(t_exo, p.scalar());
+        out["profile_exospheric_temperature"] = scalar_or_array(t_inf, p.scalar());
+        out["temperature"] = scalar_or_array(t, p.scalar());
         out["number_density"] = n;
         return out;
       },
@@ -215,21 +153,22 @@ naming the instant, the missing day and the file outside them) or constant (Jb20
       .def(
           "density",
           [](const jb2008_atmosphere& self, const py::object& when, const input_array& r_itrf) -> py::object {
-            bool single = false;
-            const std::vector<vec3> r = positions_of(r_itrf, single);
+            const rows_view r = rows_of(r_itrf, 3, "r_itrf");
             std::vector<epoch> t;
             if (py::isinstance<epoch>(when)) t.assign(1, when.cast<epoch>());
             else t = when.cast<std::vector<epoch>>();
-            if (t.size() != 1 && t.size() != r.size())
-              throw invalid_input("epochs: " + std::to_string(t.size()) + " for " + std::to_string(r.size()) +
+            const auto count = static_cast<std::size_t>(r.count);
+            if (t.size() != 1 && t.size() != count)
+              throw invalid_input("epochs: " + std::to_string(t.size()) + " for " + std::to_string(count) +
                                   " positions (give one epoch, or one per position)");
-            if (single && t.size() == 1) return py::float_(self.density(t[0], r[0]));
-            py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(r.size())});
+            if (r.single && t.size() == 1) return py::float_(self.density(t[0], r.vector(0)));
+            py::array_t<double> out(std::vector<py::ssize_t>{r.count});
             double* o = out.mutable_data();
             {
               py::gil_scoped_release release;
               jb2008_atmosphere local = self;  // an own Earth-orientation cache (not thread-safe)
-              for (std::size_t i = 0; i < r.size(); ++i) o[i] = local.density(t[t.size() == 1 ? 0 : i], r[i]);
+              for (std::size_t i = 0; i < count; ++i)
+                o[i] = local.density(t[t.size() == 1 ? 0 : i], r.vector(static_cast<py::ssize_t>(i)));
             }
             return std::move(out);
           },

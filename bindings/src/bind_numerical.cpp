@@ -152,13 +152,6 @@ void apply_keywords(const numerical_keywords& k, force_settings& fs, spacecraft_
 }
 
 py::dict result_dict(const numerical_propagation_result& r, const std::vector<std::string>& force_model) {
-  py::array_t<double> states({static_cast<py::ssize_t>(r.times.size()), py::ssize_t{6}});
-  auto view = states.mutable_unchecked<2>();
-  for (std::size_t k = 0; k < r.times.size(); ++k)
-    for (int i = 0; i < 3; ++i) {
-      view(k, i) = r.states_gcrf[k].r[i];
-      view(k, 3 + i) = r.states_gcrf[k].v[i];
-    }
   py::list occurred;
   for (const orbit_event_occurrence& e : r.events) {
     py::dict d;
@@ -176,7 +169,7 @@ py::dict result_dict(const numerical_propagation_result& r, const std::vector<st
   stats["error_test_failures"] = r.statistics.error_test_failures;
   py::dict out;
   out["times"] = py::array_t<double>(static_cast<py::ssize_t>(r.times.size()), r.times.data());
-  out["states"] = states;
+  out["states"] = rows_array(r.states_gcrf);
   out["masses"] = py::array_t<double>(static_cast<py::ssize_t>(r.masses.size()), r.masses.data());
   out["events"] = occurred;
   out["statistics"] = stats;

@@ -6,53 +6,19 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "numpy_arrays.hpp"
 #include "satforge/core/constants.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/propagation/kepler_propagator.hpp"
 
 namespace satforge::python {
-namespace {
-
-using input_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-cartesian_state state_from(const input_array& state, const char* what) {
-  if (!(state.ndim() == 1 && state.shape(0) == 6)) {
-    throw invalid_input(std::string(what) + ": expected a state [x, y, z, vx, vy, vz] of shape (6,) (m, m/s)");
-  }
-  const double* s = state.data();
-  return {vec3(s[0], s[1], s[2]), vec3(s[3], s[4], s[5])};
-}
-
-/// States at each of `times` (scalar -> (6,), shape (N,) -> (N, 6)), computed with the GIL released.
-template <class StateAt>
-py::array_t<double> states_at(const input_array& times, StateAt&& state_at) {
-  if (times.ndim() > 1) throw invalid_input("expected a scalar time or a 1-D array of times [s]");
-  const bool scalar = times.ndim() == 0;
-  const py::ssize_t n = scalar ? 1 : times.shape(0);
-  py::array_t<double> out(scalar ? std::vector<py::ssize_t>{6} : std::vector<py::ssize_t>{n, 6});
-  const double* t = times.data();
-  double* o = out.mutable_data();
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < n; ++i) {
-      const cartesian_state s = state_at(t[i]);
-      for (int j = 0; j < 3; ++j) {
-        o[6 * i + j] = s.r[j];
-        o[6 * i + j + 3] = s.v[j];
-      }
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 void bind_propagation(py::module_& m) {
   const double earth_gm = constants::earth_gm;
   m.def(
       "propagate_kepler",
       [](const input_array& state, const input_array& dt, double gm) {
-        const cartesian_state initial = state_from(state, "propagate_kepler");
+        const cartesian_state initial = state_of(state, "propagate_kepler");
         return states_at(dt, [&](double t) { return propagate_kepler(initial, t, gm); });
       },
       py::arg("state"), py::arg("dt"), py::arg("gm") = earth_gm,
@@ -65,7 +31,7 @@ void bind_propagation(py::module_& m) {
                                 "A two-body orbit from a reference state [m, m/s] at a reference time t0 [s] "
                                 "(plain seconds on the caller's time scale).")
       .def(py::init([](const input_array& state, double reference_time, double gm) {
-             return kepler_propagator(state_from(state, "KeplerPropagator"), reference_time, gm);
+             return kepler_propagator(state_of(state, "KeplerPropagator"), reference_time, gm);
            }),
            py::arg("state"), py::arg("reference_time") = 0.0, py::arg("gm") = earth_gm,
            "state: (6,) array [m, m/s]; reference_time: t0 [s]; gm [m^3/s^2] (default EGM96 Earth).")
@@ -77,15 +43,7 @@ void bind_propagation(py::module_& m) {
           py::arg("t"), "State(s) at time(s) t [s]: scalar -> (6,), shape (N,) -> (N, 6) [m, m/s].")
       .def_property_readonly(
           "reference_state",
-          [](const kepler_propagator& p) {
-            py::array_t<double> out(std::vector<py::ssize_t>{6});
-            double* o = out.mutable_data();
-            for (int j = 0; j < 3; ++j) {
-              o[j] = p.reference_state().r[j];
-              o[j + 3] = p.reference_state().v[j];
-            }
-            return out;
-          },
+          [](const kepler_propagator& p) { return state_array(p.reference_state()); },
           "The reference state [x, y, z, vx, vy, vz] (m, m/s).")
       .def_property_readonly("reference_time", &kepler_propagator::reference_time, "t0 [s]")
       .def_property_readonly("gm", &kepler_propagator::gm, "gm [m^3/s^2]");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "numpy_arrays.hpp"
 #include "enum_arg.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/frames/frame_id.hpp"
@@ -22,16 +23,10 @@
 namespace satforge::python {
 namespace {
 
-using input_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using gravity_arg = enum_arg<sgp4_gravity_model, &parse_sgp4_gravity_model>;
 
 /// "improved" or "afspc" (or the reference code's 'i', 'a').
 sgp4_opsmode parse_opsmode(std::string_view s) { return sgp4_opsmode_names.parse(s, "opsmode"); }
-
-std::vector<double> as_vector(const input_array& a, const char* what) {
-  if (a.ndim() > 1) throw invalid_input(std::string(what) + ": expected a scalar or a 1-D array");
-  return std::vector<double>(a.data(), a.data() + a.size());
-}
 
 /// (status, r, v) for a batch over times [min]: shapes (n_sat, n_t), (n_sat, n_t, 3) x 2.
 py::tuple run_batch(const sgp4_batch& b, const std::vector<double>& times, const double* offsets,
@@ -173,7 +168,7 @@ void bind_sgp4(py::module_& m) {
       .def(
           "propagate_minutes",
           [](const sgp4_propagator& p, const input_array& t) -> py::tuple {
-            const std::vector<double> times = as_vector(t, "propagate_minutes");
+            const std::vector<double> times = vector_of(t, "propagate_minutes");
             const sgp4_batch b(std::vector<sgp4_model>{p.model()});
             py::tuple res = run_batch(b, times, nullptr, 1);
             if (t.ndim() == 0) {
@@ -235,7 +230,7 @@ void bind_sgp4(py::module_& m) {
       .def(
           "propagate_minutes",
           [](const sgp4_batch& b, const input_array& t, unsigned threads) {
-            return run_batch(b, as_vector(t, "propagate_minutes"), nullptr, threads);
+            return run_batch(b, vector_of(t, "propagate_minutes"), nullptr, threads);
           },
           py::arg("tsince"), py::arg("threads") = 0,
           "Every satellite at every tsince [min] after its own epoch: (status (n_sat, n_t) uint8, r (n_sat, n_t, 3) "
@@ -243,8 +238,8 @@ void bind_sgp4(py::module_& m) {
       .def(
           "propagate_jd",
           [](const sgp4_batch& b, const input_array& jd, const input_array& fr, unsigned threads) {
-            const std::vector<double> j = as_vector(jd, "propagate_jd jd");
-            const std::vector<double> f = as_vector(fr, "propagate_jd fr");
+            const std::vector<double> j = vector_of(jd, "propagate_jd jd");
+            const std::vector<double> f = vector_of(fr, "propagate_jd fr");
             if (j.size() != f.size() || j.empty())
               throw invalid_input("propagate_jd: jd and fr must be 1-D arrays of the same, non-zero length");
             // Minutes since a whole day T0 (days since 1950), each satellite offset by its epoch.
