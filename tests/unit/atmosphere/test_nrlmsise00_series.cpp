@@ -32,17 +32,12 @@ TEST_CASE("nrlmsise00_series: constant indices, prepared once per UTC day", "[at
   const double seconds[] = {29000.0, 100000.0, 3600.0, 90000.0, 86399.0};
   for (double s : seconds) {
     const nrlmsise00_output got = series.at(s, 400e3, 60.0 * deg, -70.0 * deg, std::nan(""));
-    // The independent path: nrlmsise00::evaluate of the whole input record, prepared for this point alone.
-    nrlmsise00_inputs ref;
-    ref.day_of_year = s < 86400.0 ? 172 : 173;
-    ref.seconds_of_day = s < 86400.0 ? s : s - 86400.0;
-    ref.altitude = 400e3;
-    ref.latitude = 60.0 * deg;
-    ref.longitude = -70.0 * deg;
-    ref.f107 = 120.0;
-    ref.f107a = 135.0;
-    ref.ap = 22.0;
-    const nrlmsise00_output expected = series_model()->evaluate(ref);
+    // The independent path: the model prepared for this point alone (its UTC day of year and
+    // seconds of that day), then evaluated there.
+    nrlmsise00_conditions c = in.constant;
+    c.day_of_year = s < 86400.0 ? 172 : 173;
+    const nrlmsise00_point p{s < 86400.0 ? s : s - 86400.0, 400e3, 60.0 * deg, -70.0 * deg, std::nan("")};
+    const nrlmsise00_output expected = series_model()->evaluate(series_model()->prepare(c), p);
     CHECK(got.density_with_anomalous_o == expected.density_with_anomalous_o);
     CHECK(got.o == expected.o);
     CHECK(got.temperature == expected.temperature);
