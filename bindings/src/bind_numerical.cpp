@@ -13,6 +13,7 @@
 #include "bindings.hpp"
 #include "numpy_arrays.hpp"
 #include "space_weather_source.hpp"
+#include "satforge/analyses/case_propagator.hpp"
 #include "satforge/analyses/numerical_setup.hpp"
 #include "satforge/core/data_directory.hpp"
 #include "satforge/core/errors.hpp"
@@ -151,9 +152,10 @@ void apply_keywords(const numerical_keywords& k, force_settings& fs, spacecraft_
   if (k.eop) p.eop = eop_settings::parse(*k.eop);
 }
 
-py::dict result_dict(const numerical_propagation_result& r, const std::vector<std::string>& force_model) {
+/// The events that occurred: [{name, t, epoch, increasing, state, mass}].
+py::list events_list(const std::vector<orbit_event_occurrence>& events) {
   py::list occurred;
-  for (const orbit_event_occurrence& e : r.events) {
+  for (const orbit_event_occurrence& e : events) {
     py::dict d;
     d["name"] = e.name;
     d["t"] = e.t;
@@ -163,6 +165,10 @@ py::dict result_dict(const numerical_propagation_result& r, const std::vector<st
     d["mass"] = e.mass;
     occurred.append(d);
   }
+  return occurred;
+}
+
+py::dict result_dict(const numerical_propagation_result& r, const std::vector<std::string>& force_model) {
   py::dict stats;
   stats["steps"] = r.statistics.steps;
   stats["rhs_evaluations"] = r.statistics.rhs_evaluations;
@@ -171,7 +177,7 @@ py::dict result_dict(const numerical_propagation_result& r, const std::vector<st
   out["times"] = py::array_t<double>(static_cast<py::ssize_t>(r.times.size()), r.times.data());
   out["states"] = rows_array(r.states_gcrf);
   out["masses"] = py::array_t<double>(static_cast<py::ssize_t>(r.masses.size()), r.masses.data());
-  out["events"] = occurred;
+  out["events"] = events_list(r.events);
   out["statistics"] = stats;
   out["stopped_by_event"] = r.stopped_by_event;
   out["final_time"] = r.final_time;
@@ -215,6 +221,35 @@ py::dict propagate(const epoch& start, const input_array& state, const input_arr
 }  // namespace
 
 void bind_numerical(py::module_& m) {
+  m.def(
+      "propagate_case",
+      [](const case_settings& settings, const input_array& times) {
+        settings.validate();
+        const std::vector<double> grid = vector_of(times, "times");
+        const eop_table eop = case_eop(settings.propagation);
+        const std::unique_ptr<case_propagator> propagator = make_case_propagator(settings, eop);
+        propagated_samples r;
+        {
+          py::gil_scoped_release release;
+          r = propagator->propagate(grid);
+        }
+        py::dict out;
+        out["times"] = py::array_t<double>(static_cast<py::ssize_t>(r.times.size()), r.times.data());
+        out["states"] = rows_array(r.states_gcrf);
+        out["events"] = events_list(r.events);
+        out["stopped_by_event"] = r.stopped_by_event;
+        out["end_note"] = r.end_note;
+        out["propagator"] = propagator->description().summary;
+        out["notes"] = propagator->description().notes;
+        return out;
+      },
+      py::arg("case"), py::arg("times"),
+      "Propagates a CaseSettings (satforge.load_case, possibly changed) with the case's own propagator\n"
+      "(propagation.propagator: kepler, j2_secular, sgp4 or numerical with its forces, spacecraft,\n"
+      "environment and events) and Earth orientation, as a case run does, over `times` [s since the case\n"
+      "epoch, ascending]: a dict with times and GCRF states (N, 6) [m, m/s] (ending early where the\n"
+      "propagator stopped), events, stopped_by_event, end_note, propagator (one line) and notes (the\n"
+      "force model for numerical). The settings are checked first, as a case file's (InvalidInputError).");
   m.def(
       "propagate_numerical",
       [](const epoch& start, const input_array& state, const input_array& times, const std::optional<force_settings>& forces,

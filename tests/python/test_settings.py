@@ -146,3 +146,29 @@ def test_attributes_choices_and_repr():
     assert (p.propagator, p.equations, p.eop, p.sgp4_opsmode) == ("kepler", "cowell", "none", "afspc")
     e = satforge.EnvironmentSettings()
     assert e.atmosphere.model == "exponential" and "SW-All" in repr(e.space_weather)
+
+
+def test_the_case_propagator_from_python():
+    # propagate_case builds the case's own propagator: numerical, the same states as
+    # propagate_numerical with the case's settings (one setup, analyses/numerical_setup.hpp)
+    case = satforge.load_case(LEO)
+    case.propagation.duration = 1800.0
+    times = np.array([0.0, 900.0, 1800.0])
+    own = satforge.propagate_case(case, times)
+    assert own["propagator"].startswith("numerical") and own["notes"][0].startswith("Force model: gravity")
+    direct = satforge.propagate_numerical(case.start, case.initial_state(), times, forces=case.forces,
+                                          spacecraft=case.spacecraft, environment=case.environment,
+                                          propagation=case.propagation)
+    np.testing.assert_array_equal(own["states"], direct["states"])
+    # another propagator by name: the case's Kepler propagator is the universal-variable two-body
+    # solution of propagate_kepler from the same initial state (with the orbit's GM, EGM96)
+    case.propagation.propagator = "kepler"
+    with pytest.raises(ValueError, match="forces are used only by propagator: numerical"):
+        satforge.propagate_case(case, times)  # checked as a case file: kepler with forces
+    case.forces = satforge.ForceSettings()
+    kepler = satforge.propagate_case(case, times)
+    np.testing.assert_allclose(kepler["states"], satforge.propagate_kepler(case.initial_state(), times),
+                               rtol=0, atol=1e-6)
+    case.propagation.step = 0.0
+    with pytest.raises(ValueError, match="propagation.step"):
+        satforge.propagate_case(case, times)
