@@ -3,6 +3,7 @@
 #include "satforge/propagation/averaged_propagator.hpp"
 
 #include <cmath>
+#include <numeric>
 #include <string>
 #include <utility>
 
@@ -37,9 +38,20 @@ void averaged_propagator_settings::validate() const {
   if (!(reference_radius > 0.0)) fail("reference_radius", reference_radius, "a radius > 0 m");
 }
 
+int lattice_generator(int nodes) {
+  const double golden = 0.5 * (1.0 + std::sqrt(5.0));
+  const int nearest = static_cast<int>(std::lround(nodes / golden));
+  for (int offset = 0; offset < nodes; ++offset) {
+    for (const int g : {nearest - offset, nearest + offset}) {
+      if (g >= 1 && g < nodes && std::gcd(g, nodes) == 1) return g;
+    }
+  }
+  return 1;
+}
+
 averaged_rates averaged_element_rates(const averaged_elements& mean, const epoch& at, double mass,
                                       const force_model_set& forces, double central_gm,
-                                      environment_provider& environment, int quadrature_points) {
+                                      environment_provider& environment, int quadrature_points, double time_spread) {
   const double a = mean.semi_major_axis, h = mean.h, k = mean.k, p = mean.p, q = mean.q;
   const double e2 = h * h + k * k;
   if (!(a > 0.0) || !(e2 < 1.0)) {
@@ -61,11 +73,17 @@ averaged_rates averaged_element_rates(const averaged_elements& mean, const epoch
   eval_context c;
   c.at = at;
   c.mass = mass;
-  environment.fill(c, forces.requirements());
+  const unsigned requirements = forces.requirements();
+  environment.fill(c, requirements);
 
   averaged_rates sum;
   const int nodes = quadrature_points;
+  const int generator = time_spread > 0.0 ? lattice_generator(nodes) : 0;
   for (int j = 0; j < nodes; ++j) {
+    if (time_spread > 0.0) {
+      c.at = at + time_spread * static_cast<double>((static_cast<long>(j) * generator) % nodes) / nodes;
+      environment.fill(c, requirements);
+    }
     // Eccentric longitude F = E + omega + Omega; position and velocity in the equinoctial frame.
     const double F = two_pi * j / nodes;
     const double cF = std::cos(F), sF = std::sin(F);
@@ -127,10 +145,11 @@ averaged_propagation_result averaged_propagator::propagate(const epoch& start, c
   }
 
   const int nodes = m_settings.quadrature_points;
+  const double time_spread = m_settings.day_average ? two_pi / constants::earth_rotation_rate : 0.0;
   const auto elements_of = [](const double* y) { return averaged_elements{y[0], y[1], y[2], y[3], y[4]}; };
   const ode_rhs rhs = [&](double t, const double* y, double* dy) {
-    const averaged_rates r =
-        averaged_element_rates(elements_of(y), start + t, mass, m_forces, m_central_gm, m_environment, nodes);
+    const averaged_rates r = averaged_element_rates(elements_of(y), start + t, mass, m_forces, m_central_gm,
+                                                    m_environment, nodes, time_spread);
     dy[0] = r.semi_major_axis;
     dy[1] = r.h;
     dy[2] = r.k;

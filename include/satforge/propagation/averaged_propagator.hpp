@@ -17,6 +17,13 @@
 /// "Semianalytic Satellite Theory", NPS-MA-95-002, 1995, sec. 3.1) applied to every force;
 /// second-order (J2^2) secular terms and the short-period terms are not included, so the initial
 /// state should be a mean state (e.g. Brouwer-Lyddane, meanelements/brouwer_lyddane.hpp).
+/// With steps of a day or more the rates are also averaged over one sidereal day (settings
+/// day_average): node j of N sits at eccentric longitude 2 pi j / N and at the time offset
+/// frac(j G / N) of a sidereal day (G ~ N / golden ratio, coprime to N: a rank-1 lattice rule on
+/// the torus of orbit phase and Earth rotation angle, Sloan & Joe, "Lattice Methods for Multiple
+/// Integration", 1994), so the longitude dependence of the atmosphere and the day-to-day steps of
+/// the space-weather indices average out instead of forcing sub-day steps; the local solar time
+/// of a node (its position relative to the Sun) is kept, the Sun moving ~1 deg in a day.
 /// The mean longitude is not propagated: lifetime and decay need only the slow elements.
 #include <vector>
 
@@ -59,10 +66,20 @@ struct averaged_rates {
 
 /// Settings of the averaged propagator.
 struct averaged_propagator_settings {
-  int quadrature_points = 64;              ///< nodes per revolution in eccentric longitude, >= 8
-  double relative_tolerance = 1e-10;       ///< CVODE's relative tolerance
-  double semi_major_axis_tolerance = 1e-3; ///< absolute tolerance of a [m]
-  double element_tolerance = 1e-12;        ///< absolute tolerance of h, k, p, q [-]
+  /// Nodes per revolution in eccentric longitude, >= 8. Measured (bench/bench_lifetime.cpp,
+  /// HAUSAT-1 at 550 km, NRLMSISE-00, 5.6-year life): 32 and 64 nodes agree to 5e-6 in lifetime;
+  /// 16 nodes alias the day average (3.5x the steps).
+  int quadrature_points = 32;
+  /// Spread the nodes over one sidereal day (see the file comment); false: every node at the
+  /// instant (an instantaneous orbit average; with NRLMSISE-00 its daily longitude terms then
+  /// force ~6 steps a day, and the lifetime above moves by 0.12 %).
+  bool day_average = true;
+  /// CVODE's relative tolerance, and the absolute ones of a [m] and of h, k, p, q [-]. Lifetime
+  /// needs metres in a: at these defaults the case above takes ~2,200 steps and its lifetime is
+  /// within 5e-6 of a run at 1e-10, 1 mm, 1e-12 (191,000 steps).
+  double relative_tolerance = 1e-8;
+  double semi_major_axis_tolerance = 1.0;
+  double element_tolerance = 1e-9;
   double max_step = 0.0;                   ///< largest step [s]; 0 for no limit
   /// Stop (re-entry) when the mean perigee altitude a (1 - e) - reference_radius falls to this [m].
   double stop_perigee_altitude = 120e3;
@@ -84,11 +101,17 @@ struct averaged_propagation_result {
 
 /// Orbit-averaged rates of `mean` at the instant `at` for a spacecraft of `mass` [kg] under
 /// `forces` minus the point mass `central_gm` [m^3/s^2], with the environment (Earth orientation,
-/// Sun, Moon) of `environment` filled once for the instant, over `quadrature_points` nodes.
+/// Sun, Moon) of `environment`, over `quadrature_points` nodes, each at `at` plus its lattice
+/// offset within `time_spread` [s] (0: all at `at`; a sidereal day: the day average).
 /// Throws domain_error for a <= 0 or e >= 1.
 averaged_rates averaged_element_rates(const averaged_elements& mean, const epoch& at, double mass,
                                       const force_model_set& forces, double central_gm,
-                                      environment_provider& environment, int quadrature_points);
+                                      environment_provider& environment, int quadrature_points,
+                                      double time_spread = 0.0);
+
+/// The generator G of the rank-1 lattice of `nodes` points: the integer nearest nodes / golden
+/// ratio that is coprime to `nodes`.
+int lattice_generator(int nodes);
 
 /// Propagates mean elements with the averaged rates on the CVODE wrapper (Adams), stopping at the
 /// perigee altitude of the settings (a re-entry: an outcome, not an error).

@@ -128,7 +128,12 @@ TEST_CASE("averaged propagation: circular decay to re-entry against a quadrature
   force_model_set f;
   f.add(point_mass_term{gm});
   f.add(drag_term<simple_exponential_atmosphere>{air, 2.2, 0.01});
-  averaged_propagator p(f, gm, {}, make_environment(eop_table{}, ephemeris_source::analytic));
+  averaged_propagator_settings tight;
+  tight.relative_tolerance = 1e-11;
+  tight.semi_major_axis_tolerance = 1e-4;
+  tight.element_tolerance = 1e-13;
+  averaged_propagator p(f, gm, tight, make_environment(eop_table{}, ephemeris_source::analytic));
+  averaged_propagator p_default(f, gm, {}, make_environment(eop_table{}, ephemeris_source::analytic));
   const double a0 = constants::wgs84_a + 300e3;
   const averaged_elements x0 = averaged_elements::from_keplerian(keplerian_elements::from_semi_major_axis(a0, 0.0, 0.0, 0.0, 0.0, 0.0));
   const auto r = p.propagate(j2000, x0, 1.0, {0.0, 365 * 86400.0});
@@ -145,6 +150,8 @@ TEST_CASE("averaged propagation: circular decay to re-entry against a quadrature
   }
   const double lifetime = integral * step / 3.0;
   CHECK(r.final_time == Approx(lifetime).epsilon(1e-5));
+  // The default tolerances (metres in a) give the lifetime to 1.7e-4 (measured).
+  CHECK(p_default.propagate(j2000, x0, 1.0, {0.0, 365 * 86400.0}).final_time == Approx(lifetime).epsilon(5e-4));
 }
 
 TEST_CASE("averaged against numerical propagation to re-entry: J2 + drag, circular and eccentric", "[averaged]") {
