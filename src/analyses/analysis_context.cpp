@@ -5,8 +5,8 @@
 
 namespace satforge {
 
-analysis_context::analysis_context(const case_settings& settings, std::function<std::vector<double>()> requested_times)
-    : m_settings(settings), m_requested_times(std::move(requested_times)) {}
+analysis_context::analysis_context(const case_settings& settings, std::function<trajectory_request()> request)
+    : m_settings(settings), m_request(std::move(request)) {}
 
 const eop_table& analysis_context::eop() {
   if (!m_eop) m_eop = case_eop(m_settings.propagation);
@@ -15,10 +15,10 @@ const eop_table& analysis_context::eop() {
 
 const case_trajectory& analysis_context::trajectory() {
   if (!m_trajectory) {
-    std::unique_ptr<case_propagator> propagator = make_case_propagator(m_settings, eop());
-    std::vector<double> times;
-    if (!propagator->analytic() && m_requested_times) times = m_requested_times();
-    m_trajectory = std::make_unique<case_trajectory>(std::move(propagator), m_settings.start, std::move(times));
+    trajectory_request request;
+    if (m_settings.propagation.propagator == propagator_kind::numerical && m_request) request = m_request();
+    std::unique_ptr<case_propagator> propagator = make_case_propagator(m_settings, eop(), request.events);
+    m_trajectory = std::make_unique<case_trajectory>(std::move(propagator), m_settings.start, std::move(request.times));
   }
   return *m_trajectory;
 }

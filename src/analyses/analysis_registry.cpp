@@ -10,6 +10,7 @@
 #include "satforge/analyses/design_analysis.hpp"
 #include "satforge/analyses/disturbance_torques_analysis.hpp"
 #include "satforge/analyses/environment_analyses.hpp"
+#include "satforge/analyses/lifetime_analysis.hpp"
 #include "satforge/analyses/propagate_analysis.hpp"
 
 namespace satforge {
@@ -21,6 +22,14 @@ template <class T>
 struct has_request<T, std::void_t<decltype(analysis_entry<T>::request(std::declval<const T&>(),
                                                                       std::declval<const case_settings&>(),
                                                                       std::declval<std::vector<double>&>()))>>
+    : std::true_type {};
+
+template <class T, class = void>
+struct has_events : std::false_type {};
+template <class T>
+struct has_events<T, std::void_t<decltype(analysis_entry<T>::events(std::declval<const T&>(),
+                                                                    std::declval<const case_settings&>(),
+                                                                    std::declval<std::vector<event_settings>&>()))>>
     : std::true_type {};
 
 template <std::size_t... I>
@@ -74,6 +83,16 @@ void request_analysis_times(const analysis_settings& analysis, const case_settin
       [&](const auto& p) {
         using settings_type = std::decay_t<decltype(p)>;
         if constexpr (has_request<settings_type>::value) analysis_entry<settings_type>::request(p, settings, times);
+      },
+      analysis.parameters);
+}
+
+void request_analysis_events(const analysis_settings& analysis, const case_settings& settings,
+                             std::vector<event_settings>& events) {
+  std::visit(
+      [&](const auto& p) {
+        using settings_type = std::decay_t<decltype(p)>;
+        if constexpr (has_events<settings_type>::value) analysis_entry<settings_type>::events(p, settings, events);
       },
       analysis.parameters);
 }

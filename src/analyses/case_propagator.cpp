@@ -164,7 +164,8 @@ void check_space_weather_coverage(const case_settings& c) {
 
 class numerical_case_propagator final : public case_propagator {
  public:
-  numerical_case_propagator(const case_settings& c, const eop_table& eop) : m_start(c.start), m_mass(c.spacecraft.mass) {
+  numerical_case_propagator(const case_settings& c, const eop_table& eop, const std::vector<event_settings>& further_events)
+      : m_start(c.start), m_mass(c.spacecraft.mass) {
     check_space_weather_coverage(c);
     m_initial = initial_state_gcrf(c.orbit, c.start);
     built_force_model model = make_force_model(c.forces, c.spacecraft, c.environment.atmosphere, c.environment.space_weather);
@@ -175,7 +176,9 @@ class numerical_case_propagator final : public case_propagator {
     environment_provider environment = make_environment(eop, c.forces.ephemeris, model.forces.requirements(), c.start,
                                                         c.start + c.propagation.duration);
     m_propagator = std::make_unique<numerical_propagator<force_model_set>>(std::move(model.forces), ns, std::move(environment));
-    m_events = make_orbit_events(c.propagation.events, c.start, eop, c.forces.ephemeris, c.forces.srp.earth_radius);
+    std::vector<event_settings> events = c.propagation.events;
+    events.insert(events.end(), further_events.begin(), further_events.end());
+    m_events = make_orbit_events(events, c.start, eop, c.forces.ephemeris, c.forces.srp.earth_radius);
     const std::string form = ns.form == equations_form::cowell  ? "Cowell"
                              : ns.form == equations_form::encke ? "Encke"
                                                                 : "modified equinoctial elements";
@@ -227,12 +230,13 @@ eop_table case_eop(const propagation_settings& p) {
   }
 }
 
-std::unique_ptr<case_propagator> make_case_propagator(const case_settings& settings, const eop_table& eop) {
+std::unique_ptr<case_propagator> make_case_propagator(const case_settings& settings, const eop_table& eop,
+                                                      const std::vector<event_settings>& further_events) {
   switch (settings.propagation.propagator) {
     case propagator_kind::kepler: return std::make_unique<kepler_case_propagator>(settings);
     case propagator_kind::j2_secular: return std::make_unique<j2_secular_case_propagator>(settings);
     case propagator_kind::sgp4: return std::make_unique<sgp4_case_propagator>(settings, eop);
-    case propagator_kind::numerical: return std::make_unique<numerical_case_propagator>(settings, eop);
+    case propagator_kind::numerical: return std::make_unique<numerical_case_propagator>(settings, eop, further_events);
   }
   throw invalid_input(settings.propagation.where.describe() + ": propagation.propagator: value " +
                       std::to_string(static_cast<int>(settings.propagation.propagator)) + " is not a propagator: expected " +

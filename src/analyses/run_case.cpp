@@ -13,11 +13,15 @@ report run_case(const case_settings& settings) {
   report out;
   out.title = settings.name;
   out.case_file = settings.file;
-  // Every time an analysis reads from a numerical trajectory, asked for once before it is propagated.
+  // Every time an analysis reads from a numerical trajectory, and the events it adds, asked for
+  // once before it is propagated.
   analysis_context context(settings, [&settings] {
-    std::vector<double> times;
-    for (const analysis_settings& a : settings.analyses) request_analysis_times(a, settings, times);
-    return times;
+    trajectory_request request;
+    for (const analysis_settings& a : settings.analyses) {
+      request_analysis_times(a, settings, request.times);
+      request_analysis_events(a, settings, request.events);
+    }
+    return request;
   });
   for (std::size_t index = 0; index < settings.analyses.size(); ++index) {
     const analysis_settings& analysis = settings.analyses[index];

@@ -1244,6 +1244,48 @@ class case_reader {
   void read_parameters(disturbance_torques_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_disturbance_torques(v, k); }
   void read_parameters(actuator_sizing_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_actuator_sizing(v, k); }
   void read_parameters(propagate_analysis_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_propagate(v, k); }
+  void read_parameters(lifetime_analysis_settings& s, const std::optional<yaml_value>& v, const std::string& k) { s = read_lifetime(v, k); }
+
+  /// lifetime: {method, stop_altitude, max_duration, rule, step, quadrature_points}; the ranges
+  /// are validate()'s (read once, check once).
+  lifetime_analysis_settings read_lifetime(const std::optional<yaml_value>& v, const std::string& key) {
+    static constexpr rules::value_range any_time{-rules::infinity, false, rules::infinity, false, 1.0, "s", "a time"};
+    lifetime_analysis_settings s;
+    std::optional<yaml_map> m;
+    if (v && !v->is_null()) {
+      m = v->as_map({"method", "stop_altitude", "max_duration", "rule", "step", "quadrature_points"},
+                    "a map of parameters (method, stop_altitude, max_duration, rule, step, quadrature_points) or nothing");
+    }
+    if (auto method = entry(m, "method")) {
+      s.method = read_choice(*method, lifetime_method_names);
+    } else {
+      note_default(key + ".method", std::string(lifetime_method_names.to_string(s.method)));
+    }
+    if (auto h = entry(m, "stop_altitude")) {
+      s.stop_altitude = h->as_quantity(dimension::length, "km", rules::any_length);
+    } else {
+      note_default(key + ".stop_altitude", "120 km");
+    }
+    if (auto cap = entry(m, "max_duration")) {
+      s.max_duration = cap->as_quantity(dimension::time, "yr", any_time);
+    } else {
+      note_default(key + ".max_duration", "100 years (averaged), propagation.duration (numerical)");
+    }
+    if (auto rule = entry(m, "rule")) {
+      s.rule = rule->as_quantity(dimension::time, "yr", any_time);
+    } else {
+      note_default(key + ".rule", "25 years");
+    }
+    if (auto step = entry(m, "step")) {
+      s.step = step->as_quantity(dimension::time, "d", any_time);
+    } else {
+      note_default(key + ".step", "10 days (averaged), 1 day (numerical)");
+    }
+    if (auto nodes = entry(m, "quadrature_points")) {
+      s.quadrature_points = read_integer(*nodes, 8, 1024, "an integer in [8, 1024], e.g. 32");
+    }
+    return s;
+  }
 
   /// A list of quantities of one dimension (each as in as_quantity).
   static std::vector<double> read_quantities(const yaml_value& v, dimension dim, std::string_view unit,

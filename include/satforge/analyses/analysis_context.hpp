@@ -13,16 +13,24 @@
 #include "satforge/analyses/torque_results.hpp"
 #include "satforge/atmosphere/space_weather.hpp"
 #include "satforge/environment/debris.hpp"
+#include "satforge/propagation/event_settings.hpp"
 #include "satforge/time/eop.hpp"
 
 namespace satforge {
 
+/// What the analyses ask of a numerical trajectory before it is propagated (run_case collects it
+/// from the registry).
+struct trajectory_request {
+  std::vector<double> times;           ///< [s since the case epoch], any order
+  std::vector<event_settings> events;  ///< events besides propagation.events (e.g. a re-entry stop)
+};
+
 /// The run of one case: shared inputs built once, earlier results, the analysis being run.
 class analysis_context {
  public:
-  /// `requested_times` gives, when asked, every time [s since the case epoch] the analyses will
-  /// read from a numerical trajectory (run_case collects them from the registry).
-  analysis_context(const case_settings& settings, std::function<std::vector<double>()> requested_times);
+  /// `request` gives, when asked, every time [s since the case epoch] the analyses will read from a
+  /// numerical trajectory and the events they add to it (run_case collects them from the registry).
+  analysis_context(const case_settings& settings, std::function<trajectory_request()> request);
 
   const case_settings& settings() const { return m_settings; }
   /// The Earth orientation parameters of propagation.eop (loaded on first use).
@@ -49,7 +57,7 @@ class analysis_context {
 
  private:
   const case_settings& m_settings;
-  std::function<std::vector<double>()> m_requested_times;
+  std::function<trajectory_request()> m_request;
   std::optional<eop_table> m_eop;
   std::unique_ptr<case_trajectory> m_trajectory;
   std::shared_ptr<const space_weather_provider> m_space_weather;

@@ -9,6 +9,8 @@
 ///       static report_section run(const my_settings&, analysis_context&);
 ///       // optional, for a numerical trajectory: every time [s since the case epoch] run() reads
 ///       static void request(const my_settings&, const case_settings&, std::vector<double>& times);
+///       // optional, for a numerical trajectory: events it needs besides propagation.events
+///       static void events(const my_settings&, const case_settings&, std::vector<event_settings>& events);
 ///     };
 ///
 /// and a YAML reader in src/io/ (an overload of read_parameters there). A missing entry or reader
@@ -25,6 +27,7 @@
 #include "satforge/analyses/case_settings.hpp"
 #include "satforge/analyses/report.hpp"
 #include "satforge/core/input_location.hpp"
+#include "satforge/propagation/event_settings.hpp"
 
 namespace satforge {
 
@@ -48,6 +51,9 @@ const analysis_info& analysis_info_of(const analysis_parameters& parameters);
 void validate_analysis(const analysis_settings& analysis, std::size_t index, const case_settings& settings);
 /// Appends the times the analysis reads from a numerical trajectory.
 void request_analysis_times(const analysis_settings& analysis, const case_settings& settings, std::vector<double>& times);
+/// Appends the events the analysis adds to a numerical trajectory (e.g. the lifetime's re-entry stop).
+void request_analysis_events(const analysis_settings& analysis, const case_settings& settings,
+                             std::vector<event_settings>& events);
 /// Runs one analysis (its entry's run) in `context` (context.begin() already called).
 report_section run_analysis(const analysis_settings& analysis, analysis_context& context);
 

@@ -68,6 +68,7 @@ eop_table case_eop(const propagation_settings& propagation);
 /// Numerical: the force model of forces/spacecraft/environment; a space-weather or JB2008 source
 /// that does not cover the propagation is reported here (invalid_input naming
 /// environment.space_weather), before anything is integrated.
-std::unique_ptr<case_propagator> make_case_propagator(const case_settings& settings, const eop_table& eop);
+std::unique_ptr<case_propagator> make_case_propagator(const case_settings& settings, const eop_table& eop,
+                                                      const std::vector<event_settings>& further_events = {});
 
 }  // namespace satforge

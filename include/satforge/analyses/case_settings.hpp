@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "satforge/analyses/design_settings.hpp"
+#include "satforge/analyses/lifetime_settings.hpp"
 #include "satforge/analyses/disturbance_torques_choices.hpp"
 #include "satforge/analyses/report.hpp"
 #include "satforge/atmosphere/atmosphere_settings.hpp"
@@ -243,7 +244,7 @@ using analysis_parameters =
     std::variant<propagate_analysis_settings, disturbance_torques_settings, actuator_sizing_settings,
                  design_sso_settings, design_rgt_settings, design_frozen_settings, design_walker_settings,
                  atomic_oxygen_analysis_settings, meteoroids_analysis_settings, debris_analysis_settings,
-                 impacts_analysis_settings>;
+                 impacts_analysis_settings, lifetime_analysis_settings>;
 
 /// One entry of the case's `analyses:` list.
 struct analysis_settings {

@@ -51,6 +51,8 @@ inline constexpr double boltzmann = 1.380649e-23;            ///< k [J/K] (SI 20
 inline constexpr double avogadro = 6.02214076e23;            ///< N_A [1/mol] (SI 2019, exact)
 inline constexpr double seconds_per_day = 86400.0;
 inline constexpr double days_per_julian_century = 36525.0;
+/// The Julian year, 365.25 days [s] (IAU: the unit "a" of astronomy).
+inline constexpr double julian_year = 365.25 * seconds_per_day;
 /// Julian date of J2000.0 (2000-01-01T12:00:00 TT).
 inline constexpr double jd_j2000 = 2451545.0;
 /// Offset of the Modified Julian Date: MJD = JD - 2400000.5.

@@ -36,10 +36,12 @@
 /// near 1 AU. Masses outside [1e-21 kg, 1e-1 kg] (1e-18 g .. 100 g) throw invalid_input.
 #include <vector>
 
+#include "satforge/core/constants.hpp"
+
 namespace satforge {
 
 /// Seconds in the Julian year that converts the ECSS per-year fluxes (3.15576e7 s).
-inline constexpr double seconds_per_julian_year = 365.25 * 86400.0;
+inline constexpr double seconds_per_julian_year = constants::julian_year;
 
 /// Lower and upper mass limits [kg] of the Grün flux as implemented here (1e-18 g, 100 g).
 inline constexpr double grun_min_mass = 1e-21;
