@@ -10,6 +10,7 @@
 
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
+#include "satforge/core/quantile.hpp"
 
 namespace satforge {
 namespace {
@@ -137,28 +138,40 @@ double solar_cycle_record::phase_of(int mjd) const {
   return phase - std::floor(phase);
 }
 
-double solar_cycle_record::percentile_at(const std::vector<std::vector<double>>& curves, double phase,
-                                         double percentile) const {
-  const double wrapped = phase - std::floor(phase);
-  const double y = wrapped * phase_bins - 0.5;
+namespace {
+/// `bins` (one value per phase bin) at `phase`, linear between bin centres, periodic.
+double at_phase(const std::vector<double>& bins, double phase) {
+  const double y = (phase - std::floor(phase)) * phase_bins - 0.5;
   const int k0 = static_cast<int>(std::floor(y));
   const double w = y - k0;
   const auto bin = [](int k) { return static_cast<std::size_t>((k % phase_bins + phase_bins) % phase_bins); };
-  std::vector<double> values;
-  for (const std::vector<double>& c : curves) values.push_back((1.0 - w) * c[bin(k0)] + w * c[bin(k0 + 1)]);
-  std::sort(values.begin(), values.end());
-  const double position = percentile / 100.0 * static_cast<double>(values.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(std::floor(position));
-  const std::size_t i1 = std::min(i + 1, values.size() - 1);
-  return values[i] + (position - static_cast<double>(i)) * (values[i1] - values[i]);
+  return (1.0 - w) * bins[bin(k0)] + w * bins[bin(k0 + 1)];
+}
+}  // namespace
+
+double solar_cycle_record::curve::f107_at(double phase) const { return at_phase(f107_adjusted, phase); }
+double solar_cycle_record::curve::ap_at(double phase) const { return at_phase(ap, phase); }
+
+solar_cycle_record::curve solar_cycle_record::percentile_curve(double percentile) const {
+  curve out;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(phase_bins); ++k) {
+    std::vector<double> f, a;
+    for (std::size_t c = 0; c < m_f107_curves.size(); ++c) {
+      f.push_back(m_f107_curves[c][k]);
+      a.push_back(m_ap_curves[c][k]);
+    }
+    out.f107_adjusted.push_back(quantile(std::move(f), percentile / 100.0));
+    out.ap.push_back(quantile(std::move(a), percentile / 100.0));
+  }
+  return out;
 }
 
 double solar_cycle_record::f107_adjusted_percentile(double phase, double percentile) const {
-  return percentile_at(m_f107_curves, phase, percentile);
+  return percentile_curve(percentile).f107_at(phase);
 }
 
 double solar_cycle_record::ap_percentile(double phase, double percentile) const {
-  return percentile_at(m_ap_curves, phase, percentile);
+  return percentile_curve(percentile).ap_at(phase);
 }
 
 solar_activity_scenario::solar_activity_scenario(space_weather_table table, solar_activity_scenario_settings settings)
@@ -167,6 +180,8 @@ solar_activity_scenario::solar_activity_scenario(space_weather_table table, sola
     throw invalid_input("solar-activity scenario: percentile " + std::to_string(m_settings.percentile) +
                         ": expected a value in [0, 100], e.g. 5, 50 or 95");
   }
+  m_percentile = m_record.percentile_curve(m_settings.percentile);
+  m_median = m_record.percentile_curve(50.0);
   if (!std::isfinite(m_settings.phase_shift_years)) {
     throw invalid_input("solar-activity scenario: phase_shift_years is not finite: expected a number of years");
   }
@@ -192,7 +207,7 @@ space_weather_day solar_activity_scenario::day(int mjd) const {
     d.type = space_weather_data_type::monthly_predicted;
     d.f107_obs = r->f107_obs;
     d.f107_obs_center81 = std::isfinite(r->f107_obs_center81) ? r->f107_obs_center81 : r->f107_obs;
-    d.ap_daily = m_record.ap_percentile(m_record.phase_of(mjd), 50.0);
+    d.ap_daily = m_median.ap_at(m_record.phase_of(mjd));
     d.ap.fill(d.ap_daily);
     return d;
   }
@@ -200,16 +215,14 @@ space_weather_day solar_activity_scenario::day(int mjd) const {
 }
 
 space_weather_day solar_activity_scenario::percentile_day(int mjd) const {
-  const auto f107 = [&](int day) {
-    return m_record.f107_adjusted_percentile(m_record.phase_of(day), m_settings.percentile) * earth_sun_flux_factor(day);
-  };
+  const auto f107 = [&](int day) { return m_percentile.f107_at(m_record.phase_of(day)) * earth_sun_flux_factor(day); };
   space_weather_day d;
   d.type = space_weather_data_type::monthly_predicted;
   d.f107_obs = f107(mjd);
   double sum = 0.0;
   for (int k = -40; k <= 40; ++k) sum += f107(mjd + k);
   d.f107_obs_center81 = sum / 81.0;
-  d.ap_daily = m_record.ap_percentile(m_record.phase_of(mjd), m_settings.percentile);
+  d.ap_daily = m_percentile.ap_at(m_record.phase_of(mjd));
   d.ap.fill(d.ap_daily);
   return d;
 }

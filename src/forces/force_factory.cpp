@@ -66,7 +66,8 @@ void add_gravity(const gravity_settings& g, built_force_model& out) {
 }  // namespace
 
 built_force_model make_force_model(const force_settings& forces, const spacecraft_settings& spacecraft,
-                                   const atmosphere_settings& atmosphere, const space_weather_settings& space_weather) {
+                                   const atmosphere_settings& atmosphere, const space_weather_settings& space_weather,
+                                   std::shared_ptr<const space_weather_provider> provider) {
   if (!(spacecraft.mass > 0.0)) throw invalid_input("spacecraft.mass must be > 0 kg");
   built_force_model out;
   add_gravity(forces.gravity, out);
@@ -86,10 +87,13 @@ built_force_model make_force_model(const force_settings& forces, const spacecraf
     const double cd = spacecraft.drag_coefficient, area = spacecraft.drag_area;
     // by value: each copy of the force model owns its model (Harris-Priester's Earth-orientation
     // cache is not thread-safe)
-    with_atmosphere(atmosphere, space_weather, [&](auto model, const std::string& description) {
-      out.forces.add(drag_term<decltype(model)>{std::move(model), cd, area});
-      out.description.push_back(format("drag: cannonball Cd = %g, A = %g m^2, ", cd, area) + description);
-    });
+    with_atmosphere(
+        atmosphere, space_weather,
+        [&](auto model, const std::string& description) {
+          out.forces.add(drag_term<decltype(model)>{std::move(model), cd, area});
+          out.description.push_back(format("drag: cannonball Cd = %g, A = %g m^2, ", cd, area) + description);
+        },
+        std::move(provider));
   }
   if (forces.srp.enabled) {
     solar_radiation_pressure_term srp;

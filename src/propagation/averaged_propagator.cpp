@@ -38,6 +38,21 @@ void averaged_propagator_settings::validate() const {
   if (!(reference_radius > 0.0)) fail("reference_radius", reference_radius, "a radius > 0 m");
 }
 
+namespace {
+/// x with (g x) mod n = 1, for g coprime to n (extended Euclid).
+long modular_inverse(long g, long n) {
+  long r0 = n, r1 = g % n, t0 = 0, t1 = 1;
+  while (r1 != 0) {
+    const long q = r0 / r1;
+    r0 -= q * r1;
+    std::swap(r0, r1);
+    t0 -= q * t1;
+    std::swap(t0, t1);
+  }
+  return ((t0 % n) + n) % n;
+}
+}  // namespace
+
 int lattice_generator(int nodes) {
   const double golden = 0.5 * (1.0 + std::sqrt(5.0));
   const int nearest = static_cast<int>(std::lround(nodes / golden));
@@ -78,10 +93,14 @@ averaged_rates averaged_element_rates(const averaged_elements& mean, const epoch
 
   averaged_rates sum;
   const int nodes = quadrature_points;
-  const int generator = time_spread > 0.0 ? lattice_generator(nodes) : 0;
-  for (int j = 0; j < nodes; ++j) {
+  const int generator = time_spread > 0.0 ? lattice_generator(nodes) : 1;
+  // Node j sits at time offset (j G mod N) / N of the spread: visit them in time order (m = j G
+  // mod N, j = m G^-1 mod N), so that consecutive nodes share the atmosphere's per-interval cache.
+  const long inverse = modular_inverse(generator, nodes);
+  for (int m = 0; m < nodes; ++m) {
+    const int j = static_cast<int>((static_cast<long>(m) * inverse) % nodes);
     if (time_spread > 0.0) {
-      c.at = at + time_spread * static_cast<double>((static_cast<long>(j) * generator) % nodes) / nodes;
+      c.at = at + time_spread * static_cast<double>(m) / nodes;
       environment.fill(c, requirements);
     }
     // Eccentric longitude F = E + omega + Omega; position and velocity in the equinoctial frame.

@@ -43,14 +43,21 @@ class solar_cycle_record {
   int last_minimum_mjd() const { return m_last_minimum; }
   double mean_length_days() const { return m_mean_length; }
   /// The `percentile` (0..100) across the complete cycles, at `phase` (wrapped into [0, 1)), of
-  /// the monthly mean adjusted F10.7 [sfu] and of the monthly mean Ap [-].
+  /// the monthly mean adjusted F10.7 [sfu] and of the monthly mean Ap [-]: the percentile at
+  /// each of the 120 phase bins, linear in phase between them (percentile_curve(...).at(phase)).
   double f107_adjusted_percentile(double phase, double percentile) const;
   double ap_percentile(double phase, double percentile) const;
+  /// The percentile cycle on the phase bins: {F10.7 adjusted, Ap} per bin.
+  struct curve {
+    std::vector<double> f107_adjusted, ap;
+    double f107_at(double phase) const;  ///< linear between bins, periodic
+    double ap_at(double phase) const;
+  };
+  curve percentile_curve(double percentile) const;
   /// The phase of UTC day `mjd` in the record's cycle sequence continued past its last minimum.
   double phase_of(int mjd) const;
 
  private:
-  double percentile_at(const std::vector<std::vector<double>>& curves, double phase, double percentile) const;
   std::vector<solar_cycle> m_cycles;
   int m_last_minimum = 0;
   double m_mean_length = 0.0;
@@ -100,6 +107,8 @@ class solar_activity_scenario final : public space_weather_provider {
   space_weather_table m_table;
   solar_activity_scenario_settings m_settings;
   solar_cycle_record m_record;
+  solar_cycle_record::curve m_percentile;  ///< the settings' percentile cycle
+  solar_cycle_record::curve m_median;      ///< the 50 % cycle (Ap of the monthly predictions)
   int m_extension_start = 0;
 };
 

@@ -75,8 +75,8 @@ struct averaged_propagator_settings {
   /// force ~6 steps a day, and the lifetime above moves by 0.12 %).
   bool day_average = true;
   /// CVODE's relative tolerance, and the absolute ones of a [m] and of h, k, p, q [-]. Lifetime
-  /// needs metres in a: at these defaults the case above takes ~2,200 steps and its lifetime is
-  /// within 5e-6 of a run at 1e-10, 1 mm, 1e-12 (191,000 steps).
+  /// needs metres in a: at these defaults the case above takes ~2,800 steps and its lifetime is
+  /// within 2e-5 of a run at 1e-10, 1 mm, 1e-12 (191,000 steps).
   double relative_tolerance = 1e-8;
   double semi_major_axis_tolerance = 1.0;
   double element_tolerance = 1e-9;
