@@ -339,6 +339,17 @@ void validate_space_weather(const space_weather_settings& w, const input_locatio
              "is given without the fallback to predictions", "predicted_ap only with fallback_to_predictions: true");
       }
       return;
+    case source::scenario:
+      if (w.file.empty()) fail(at, key + ".scenario.file", "''", "is empty", "default or the path of a space-weather file");
+      if (!(w.scenario.percentile >= 0.0 && w.scenario.percentile <= 100.0)) {
+        fail(at, key + ".scenario.percentile", rules::number_text(w.scenario.percentile), "is out of range",
+             "a percentile in [0, 100], e.g. 5, 50 or 95");
+      }
+      if (!std::isfinite(w.scenario.phase_shift_years)) {
+        fail(at, key + ".scenario.phase_shift", rules::number_text(w.scenario.phase_shift_years), "is not finite",
+             "a number of years, e.g. 5.5 years");
+      }
+      return;
     case source::constant:
       check(at, key + ".constant.f107", w.f107, rules::solar_flux);
       check(at, key + ".constant.f107a", w.f107a, rules::solar_flux);

@@ -7,6 +7,7 @@
 #include <map>
 #include <mutex>
 
+#include "satforge/atmosphere/solar_activity_scenario.hpp"
 #include "satforge/core/data_directory.hpp"
 
 namespace satforge {
@@ -76,6 +77,9 @@ std::shared_ptr<const space_weather_provider> make_space_weather(const space_wea
       throw invalid_input("space weather: the JB2008 indices (SOLFSMY/DTCFILE or constant) are read by atmosphere "
                           "jb2008 only: expected a CSSI source (default, a file, constant F10.7/Ap or a monthly "
                           "F10.7 table) for NRLMSISE-00 and the analyses that read F10.7 and Ap");
+    case space_weather_settings::source::scenario:
+      if (s.file.empty()) throw invalid_input("space weather: the file name is empty: expected default or a path");
+      return std::make_shared<const solar_activity_scenario>(space_weather_table::load(file_path(s)), s.scenario);
     case space_weather_settings::source::file: {
       if (s.file.empty()) throw invalid_input("space weather: the file name is empty: expected default or a path");
       space_weather_file_options options;
@@ -100,6 +104,15 @@ std::string describe_space_weather(const space_weather_settings& s) {
     }
     case space_weather_settings::source::jb2008:
       return "JB2008 " + detail::jb2008_inputs_text(s);
+    case space_weather_settings::source::scenario: {
+      const std::string file = is_shipped_file(s.file) ? std::string("default (data/space_weather/SW-All.csv)") : s.file;
+      std::string text = "space-weather file " + file + (s.scenario.use_monthly_predictions ? ", its monthly predictions" : "") +
+                         ", then ";
+      if (s.scenario.extension == solar_activity_extension::percentile) {
+        return text + atmosphere_text("the %g %% solar cycle of its complete cycles", s.scenario.percentile);
+      }
+      return text + atmosphere_text("its complete solar cycles replayed in phase (shifted %g years)", s.scenario.phase_shift_years);
+    }
     case space_weather_settings::source::file: {
       std::string text = "space-weather file " + (is_shipped_file(s.file) ? std::string("default (data/space_weather/SW-All.csv)") : s.file);
       if (!s.fallback_to_predictions) return text + ", observed and daily predicted rows only";

@@ -93,7 +93,8 @@ decltype(auto) with_atmosphere(const atmosphere_settings& settings, const space_
                                settings.harris_priester_exponent));
     case atmosphere_kind::nrlmsise00: {
       // From a file the 7-element 3-hourly Ap history; constant or monthly indices: the daily Ap.
-      const bool history = space_weather.kind == space_weather_settings::source::file;
+      const bool history = space_weather.kind == space_weather_settings::source::file ||
+                           space_weather.kind == space_weather_settings::source::scenario;
       if (!provider) provider = make_space_weather(space_weather);
       return f(nrlmsise00_atmosphere(detail::shipped_nrlmsise00(), std::move(provider), history),
                "NRLMSISE-00 atmosphere (GTD7D density), " + describe_space_weather(space_weather) +

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "satforge/atmosphere/jb2008_indices.hpp"
+#include "satforge/atmosphere/solar_activity_settings.hpp"
 #include "satforge/core/name_table.hpp"
 
 namespace satforge {
@@ -54,12 +55,18 @@ struct space_weather_settings {
     /// constant jb2008_indices; not a space_weather_provider (make_space_weather rejects it).
     /// With the other kinds "jb2008" reads the shipped files.
     jb2008,
+    /// A CelesTrak/CSSI file (`file`) with a solar-activity scenario past its predictions
+    /// (solar_activity_scenario.hpp: the percentile cycle or the record's cycles replayed): for
+    /// lifetimes of decades.
+    scenario,
   };
   source kind = source::file;
 
-  /// source::file: "default" (the shipped data/space_weather/SW-All.csv) or the path of a
-  /// SW-All.csv or SpaceWeather-All v1.2 text file (recognised from its first line).
+  /// source::file and source::scenario: "default" (the shipped data/space_weather/SW-All.csv) or
+  /// the path of a SW-All.csv or SpaceWeather-All v1.2 text file (recognised from its first line).
   std::string file = "default";
+  /// source::scenario: what follows the file's predictions.
+  solar_activity_scenario_settings scenario;
   /// source::file: past the file's daily rows use its monthly predictions (see
   /// space_weather_file_options); false: such a date is an error naming it and the file.
   bool fallback_to_predictions = false;

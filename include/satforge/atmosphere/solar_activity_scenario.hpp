@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "satforge/atmosphere/solar_activity_settings.hpp"
 #include "satforge/atmosphere/space_weather.hpp"
-#include "satforge/core/name_table.hpp"
 
 namespace satforge {
 
@@ -63,27 +63,6 @@ class solar_cycle_record {
   double m_mean_length = 0.0;
   /// Per cycle, monthly means on `phase_bins` equal phase bins.
   std::vector<std::vector<double>> m_f107_curves, m_ap_curves;
-};
-
-/// What follows the file's predictions.
-enum class solar_activity_extension {
-  repeat_cycles,  ///< the complete cycles of the record replayed in phase (daily values)
-  percentile,     ///< the percentile cycle (smooth monthly values)
-};
-
-/// The one name table of solar_activity_extension.
-inline constexpr name_table<solar_activity_extension, 2> solar_activity_extension_names{
-    {{{solar_activity_extension::repeat_cycles, "repeat_cycles"}, {solar_activity_extension::percentile, "percentile"}}},
-    "a solar-activity extension"};
-
-/// Settings of a scenario.
-struct solar_activity_scenario_settings {
-  solar_activity_extension extension = solar_activity_extension::percentile;
-  double percentile = 50.0;        ///< percentile: 0..100 (5, 50 and 95 are ISO 27852's spread)
-  double phase_shift_years = 0.0;  ///< repeat_cycles: replay that many years later in the record
-  /// Use the file's monthly predictions (F10.7; Ap from the 50 % cycle) between its daily rows
-  /// and the extension; false: the extension starts after the daily rows.
-  bool use_monthly_predictions = true;
 };
 
 /// Daily indices: the file's daily rows (observed, then its daily predictions), its monthly
