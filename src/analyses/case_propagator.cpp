@@ -4,6 +4,7 @@
 
 #include "satforge/analyses/initial_state.hpp"
 #include "satforge/analyses/numerical_setup.hpp"
+#include "satforge/propagation/event_factory.hpp"
 #include "satforge/atmosphere/atmosphere_factory.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
@@ -163,7 +164,8 @@ void check_space_weather_coverage(const case_settings& c) {
 
 class numerical_case_propagator final : public case_propagator {
  public:
-  numerical_case_propagator(const case_settings& c, const eop_table& eop) : m_start(c.start), m_mass(c.spacecraft.mass) {
+  numerical_case_propagator(const case_settings& c, const eop_table& eop, const std::vector<event_settings>& further_events)
+      : m_start(c.start), m_mass(c.spacecraft.mass) {
     check_space_weather_coverage(c);
     m_initial = initial_state_gcrf(c.orbit, c.start);
     numerical_setup setup = make_numerical_setup(c.forces, c.spacecraft, c.environment, c.propagation, eop, c.start,
@@ -171,6 +173,10 @@ class numerical_case_propagator final : public case_propagator {
     const numerical_propagator_settings& ns = setup.integrator;
     m_propagator = std::move(setup.propagator);
     m_events = std::move(setup.events);
+    // The events the analyses add (e.g. the lifetime's re-entry stop), after the case's own.
+    for (orbit_event& e : make_orbit_events(further_events, c.start, eop, c.forces.ephemeris, c.forces.srp.earth_radius)) {
+      m_events.push_back(std::move(e));
+    }
     const std::string form = ns.form == equations_form::cowell  ? "Cowell"
                              : ns.form == equations_form::encke ? "Encke"
                                                                 : "modified equinoctial elements";
@@ -222,12 +228,13 @@ eop_table case_eop(const propagation_settings& p) {
   }
 }
 
-std::unique_ptr<case_propagator> make_case_propagator(const case_settings& settings, const eop_table& eop) {
+std::unique_ptr<case_propagator> make_case_propagator(const case_settings& settings, const eop_table& eop,
+                                                      const std::vector<event_settings>& further_events) {
   switch (settings.propagation.propagator) {
     case propagator_kind::kepler: return std::make_unique<kepler_case_propagator>(settings);
     case propagator_kind::j2_secular: return std::make_unique<j2_secular_case_propagator>(settings);
     case propagator_kind::sgp4: return std::make_unique<sgp4_case_propagator>(settings, eop);
-    case propagator_kind::numerical: return std::make_unique<numerical_case_propagator>(settings, eop);
+    case propagator_kind::numerical: return std::make_unique<numerical_case_propagator>(settings, eop, further_events);
   }
   throw invalid_input(settings.propagation.where.describe() + ": propagation.propagator: value " +
                       std::to_string(static_cast<int>(settings.propagation.propagator)) + " is not a propagator: expected " +
