@@ -16,6 +16,7 @@
 #include "satforge/frames/transforms.hpp"
 #include "satforge/meanelements/brouwer_lyddane.hpp"
 #include "satforge/meanelements/brouwer_secular.hpp"
+#include "satforge/operations/lifetime_monte_carlo.hpp"
 #include "satforge/propagation/averaged_propagator.hpp"
 
 namespace satforge {
@@ -33,6 +34,12 @@ constexpr rules::value_range rule_range{0.0, true, 1000.0 * constants::julian_ye
 constexpr rules::value_range step_range{0.0, false, 10.0 * constants::julian_year, false, constants::seconds_per_day, "days",
                                         "a step > 0, e.g. 1 day (0 or none: 1 day numerical, 10 days averaged)"};
 constexpr rules::value_range nodes_range{8.0, false, 1024.0, false, 1.0, "", "an integer in [8, 1024], e.g. 32"};
+constexpr rules::value_range samples_range{1.0, false, 1e6, false, 1.0, "", "an integer in [1, 1000000], e.g. 1000"};
+constexpr rules::value_range relative_sigma_range{0.0, false, 1.0 / 3.0, true, 0.01, "%",
+                                                  "a relative 1-sigma in [0, 33.3) %, e.g. 10 %"};
+constexpr rules::value_range sigma_length_range{0.0, false, 1000e3, false, 1e3, "km", "a 1-sigma >= 0, e.g. 1 km"};
+constexpr rules::value_range sigma_eccentricity_range{0.0, false, 0.5, false, 1.0, "", "a 1-sigma in [0, 0.5], e.g. 1e-4"};
+constexpr rules::value_range percentile_range{0.0, false, 100.0, false, 1.0, "", "a percentile in [0, 100], e.g. 5"};
 const char* const reentry_event_name = "re-entry (lifetime)";
 
 double default_step(lifetime_method method) {
@@ -182,6 +189,79 @@ lifetime_run run_numerical(const lifetime_analysis_settings& s, analysis_context
   return {reentered, run.final_time, history.take()};
 }
 
+/// The Monte Carlo of the averaged lifetime: the distribution's scalars and its samples' table.
+void run_monte_carlo(const lifetime_analysis_settings& s, analysis_context& context, report_section& section) {
+  const case_settings& c = context.settings();
+  const lifetime_monte_carlo_options& o = s.monte_carlo;
+  lifetime_case nominal;
+  nominal.forces = c.forces;
+  nominal.spacecraft = c.spacecraft;
+  nominal.atmosphere = c.environment.atmosphere;
+  nominal.space_weather = c.environment.space_weather;
+  if (c.environment.space_weather.kind == space_weather_settings::source::scenario) {
+    const std::string& file = c.environment.space_weather.file;
+    nominal.scenario_table = std::make_shared<const space_weather_table>(
+        is_shipped_file(file) ? space_weather_table::load_default() : space_weather_table::load(file));
+    nominal.scenario = c.environment.space_weather.scenario;
+  }
+  nominal.start = c.start;
+  nominal.mean = initial_mean_elements(c);
+  nominal.eop = context.eop();
+  lifetime_dispersions d;
+  d.drag_coefficient = o.drag_coefficient;
+  d.drag_area = o.drag_area;
+  d.mass = o.mass;
+  d.semi_major_axis = o.semi_major_axis;
+  d.eccentricity = o.eccentricity;
+  d.percentile_low = o.percentile_low;
+  d.percentile_high = o.percentile_high;
+  lifetime_monte_carlo_settings settings;
+  settings.samples = o.samples;
+  settings.seed = o.seed;
+  settings.cap = lifetime_cap(s, c);
+  settings.propagator.quadrature_points = s.quadrature_points;
+  settings.propagator.stop_perigee_altitude = s.stop_altitude;
+  const lifetime_distribution r = run_lifetime_monte_carlo(nominal, d, settings);
+  int complying = 0;
+  for (const lifetime_sample& x : r.samples) complying += x.reentered && x.lifetime <= s.rule ? 1 : 0;
+  const double years = constants::julian_year;
+  section.scalars.push_back({"Monte Carlo: samples", static_cast<double>(o.samples), "", "", "monte_carlo_samples"});
+  section.scalars.push_back({"Monte Carlo: re-entered within the cap", static_cast<double>(r.reentered), "", "",
+                             "monte_carlo_reentered"});
+  section.scalars.push_back({"Monte Carlo: median lifetime", r.median / years, "yr", "", "monte_carlo_median"});
+  section.scalars.push_back({"Monte Carlo: 5 % lifetime", r.p5 / years, "yr", "", "monte_carlo_p5"});
+  section.scalars.push_back({"Monte Carlo: 95 % lifetime", r.p95 / years, "yr",
+                             r.p95 >= settings.cap ? "at least the cap: some samples did not re-enter" : "",
+                             "monte_carlo_p95"});
+  section.scalars.push_back({"Monte Carlo: complying", 100.0 * complying / o.samples, "%",
+                             "samples re-entering within the rule", "monte_carlo_complying"});
+  report_table t;
+  t.name = "lifetime_monte_carlo";
+  t.title = "Monte Carlo samples (averaged)";
+  t.columns = {{"sample", ""}, {"drag coefficient", ""}, {"drag area", "m^2"}, {"mass", "kg"},
+               {"mean semi-major axis", "km"}, {"mean eccentricity", ""}, {"solar-activity percentile", "%", "percentile"},
+               {"re-entered", ""}, {"lifetime", "yr"}};
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const lifetime_sample& x = r.samples[k];
+    std::vector<report_value> row;
+    for (const double v : {static_cast<double>(k), x.drag_coefficient, x.drag_area, x.mass, x.semi_major_axis / km,
+                           x.eccentricity, x.percentile}) {
+      row.emplace_back(v);
+    }
+    row.emplace_back(std::string(x.reentered ? "yes" : "no"));
+    row.emplace_back(x.lifetime / years);
+    t.rows.push_back(std::move(row));
+  }
+  section.tables.push_back(std::move(t));
+  section.notes.push_back("Monte Carlo: " + std::to_string(o.samples) + " averaged runs, seed " + std::to_string(o.seed) +
+                          "; 1-sigma Cd " + rules::number_text(100.0 * o.drag_coefficient) + " %, area " +
+                          rules::number_text(100.0 * o.drag_area) + " %, mass " + rules::number_text(100.0 * o.mass) +
+                          " %, a " + rules::number_text(o.semi_major_axis / km) + " km, e " +
+                          rules::number_text(o.eccentricity) + " (Gaussian, truncated at 3 sigma); solar-activity "
+                          "percentile uniform in [" + rules::number_text(o.percentile_low) + ", " +
+                          rules::number_text(o.percentile_high) + "]. A sample without re-entry counts as the cap.");
+}
+
 /// The outcome of one lifetime: re-entry epoch and lifetime, the verdict and its margin; `label`
 /// and `id` prefix the scalars when both methods run ("averaged: ", "averaged_").
 void add_outcome(const lifetime_analysis_settings& s, const lifetime_run& r, const epoch& start, double cap,
@@ -236,6 +316,31 @@ void analysis_entry<lifetime_analysis_settings>::validate(const lifetime_analysi
     fail(c.forces.gravity.where.line > 0 ? c.forces.gravity.where : check.where, "forces.drag", "false",
          "leaves the orbit without decay", "forces.drag: true for a lifetime analysis");
   }
+  const lifetime_monte_carlo_options& mc = s.monte_carlo;
+  if (mc.samples > 0) {
+    const std::string k = check.key + ".monte_carlo";
+    if (!uses_averaged(s.method)) {
+      fail(check.where, k, "(given)", "needs the averaged method", "method: averaged or both with a Monte Carlo");
+    }
+    settings_checks::check(check.where, k + ".samples", mc.samples, samples_range);
+    settings_checks::check(check.where, k + ".drag_coefficient", mc.drag_coefficient, relative_sigma_range);
+    settings_checks::check(check.where, k + ".drag_area", mc.drag_area, relative_sigma_range);
+    settings_checks::check(check.where, k + ".mass", mc.mass, relative_sigma_range);
+    settings_checks::check(check.where, k + ".semi_major_axis", mc.semi_major_axis, sigma_length_range);
+    settings_checks::check(check.where, k + ".eccentricity", mc.eccentricity, sigma_eccentricity_range);
+    settings_checks::check(check.where, k + ".percentile[0]", mc.percentile_low, percentile_range);
+    settings_checks::check(check.where, k + ".percentile[1]", mc.percentile_high, percentile_range);
+    if (mc.percentile_low > mc.percentile_high) {
+      fail(check.where, k + ".percentile", "[" + rules::number_text(mc.percentile_low) + ", " +
+           rules::number_text(mc.percentile_high) + "]", "is not ordered", "[low, high] with low <= high, e.g. [5, 95]");
+    }
+    const bool scenario = c.environment.space_weather.kind == space_weather_settings::source::scenario;
+    if (!scenario && mc.percentile_low != mc.percentile_high) {
+      fail(check.where, k + ".percentile", "[" + rules::number_text(mc.percentile_low) + ", " +
+           rules::number_text(mc.percentile_high) + "]", "needs a solar-activity scenario",
+           "environment.space_weather: {scenario: ...} to disperse the solar activity");
+    }
+  }
   const averaged_elements mean = initial_mean_elements(c);
   if (!(mean.perigee_radius() - constants::wgs84_a > s.stop_altitude)) {
     fail(check.where, check.key + ".stop_altitude", rules::number_text(s.stop_altitude / km) + " km",
@@ -276,6 +381,7 @@ report_section analysis_entry<lifetime_analysis_settings>::run(const lifetime_an
   const bool both = s.method == lifetime_method::both;
   if (averaged) add_outcome(s, *averaged, c.start, cap, both ? "averaged: " : "", both ? "averaged_" : "", section);
   if (numerical) add_outcome(s, *numerical, c.start, cap, both ? "numerical: " : "", both ? "numerical_" : "", section);
+  if (s.monte_carlo.samples > 0) run_monte_carlo(s, context, section);
   if (averaged && numerical && averaged->reentered && numerical->reentered) {
     section.scalars.push_back({"averaged minus numerical", 100.0 * (averaged->lifetime / numerical->lifetime - 1.0), "%",
                                "of the numerical lifetime", "averaged_minus_numerical"});

@@ -19,6 +19,21 @@ inline constexpr name_table<lifetime_method, 3> lifetime_method_names{
     {{{lifetime_method::averaged, "averaged"}, {lifetime_method::numerical, "numerical"}, {lifetime_method::both, "both"}}},
     "a lifetime method"};
 
+/// The Monte Carlo of a `lifetime` analysis (operations/lifetime_monte_carlo.hpp): 1-sigma
+/// dispersions about the case's values; samples 0: none.
+struct lifetime_monte_carlo_options {
+  int samples = 0;
+  unsigned long long seed = 1;
+  double drag_coefficient = 0.0;  ///< relative 1-sigma [-]
+  double drag_area = 0.0;         ///< relative 1-sigma [-]
+  double mass = 0.0;              ///< relative 1-sigma [-]
+  double semi_major_axis = 0.0;   ///< 1-sigma of the initial mean a [m]
+  double eccentricity = 0.0;      ///< 1-sigma of the initial mean e [-]
+  /// With environment.space_weather: {scenario: ...}: the percentile uniform in [low, high].
+  double percentile_low = 50.0;
+  double percentile_high = 50.0;
+};
+
 /// The `lifetime` analysis.
 struct lifetime_analysis_settings {
   lifetime_method method = lifetime_method::averaged;
@@ -34,6 +49,7 @@ struct lifetime_analysis_settings {
   /// Rows of the history table [s]; 0: 1 day numerical, 10 days averaged.
   double step = 0.0;
   int quadrature_points = 32;  ///< averaged: nodes per revolution (averaged_propagator_settings)
+  lifetime_monte_carlo_options monte_carlo;  ///< averaged and both: the dispersed runs
 };
 
 }  // namespace satforge
