@@ -171,10 +171,12 @@ report_section analysis_entry<actuator_sizing_settings>::run(const actuator_sizi
 using settings_checks::check;
 using settings_checks::fail;
 using settings_checks::quoted;
+using settings_checks::report_site;
 namespace rules = case_rules;
 
 void analysis_entry<actuator_sizing_settings>::validate(const actuator_sizing_settings& s, const analysis_check& c) {
   const input_location& at = c.where;
+  const report_site site{c.settings.locations, c.where};
   const std::string& key = c.key;
   bool earlier = false;
   for (std::size_t i = 0; i < c.index; ++i) {
@@ -198,23 +200,29 @@ void analysis_entry<actuator_sizing_settings>::validate(const actuator_sizing_se
   if (s.wheel_axis < 0 || s.wheel_axis > 2) {
     fail(at, key + ".wheel_axis", std::to_string(s.wheel_axis), "is not a body axis", "0 (x), 1 (y) or 2 (z)");
   }
-  check(at, key + ".wheel_momentum", s.wheel_momentum, rules::momentum_capacity);
-  check(at, key + ".wheel_max_torque", s.wheel_max_torque, rules::optional_torque);
-  check(at, key + ".wheel_mass", s.wheel_mass, rules::optional_mass);
-  check(at, key + ".torque_margin", s.torque_margin, rules::margin);
-  check(at, key + ".momentum_margin", s.momentum_margin, rules::margin);
-  check(at, key + ".dipole_margin", s.dipole_margin, rules::margin);
-  check(at, key + ".unloading_time", s.unloading_time, rules::optional_time);
-  if (s.unloading_time == 0.0) check(at, key + ".unloading_orbits", s.unloading_orbits, rules::orbit_count);
-  check(at, key + ".field_min", s.field_min, rules::optional_field);
-  check(at, key + ".magnetorquer_dipole", s.magnetorquer_dipole, rules::optional_dipole);
-  check(at, key + ".magnetorquer_saturation_dipole", s.magnetorquer_saturation_dipole, rules::optional_dipole);
-  check(at, key + ".magnetorquer_mass", s.magnetorquer_mass, rules::optional_mass);
-  check(at, key + ".magnetorquers", s.magnetorquers, rules::torquer_count);
-  check(at, key + ".initial_rate", s.initial_rate, rules::rate);
-  check(at, key + ".final_rate", s.final_rate, rules::rate);
+  check(site, key + ".wheel_momentum", s.wheel_momentum, rules::momentum_capacity);
+  check(site, key + ".wheel_max_torque", s.wheel_max_torque, rules::optional_torque);
+  check(site, key + ".wheel_mass", s.wheel_mass, rules::optional_mass);
+  check(site, key + ".torque_margin", s.torque_margin, rules::margin);
+  check(site, key + ".momentum_margin", s.momentum_margin, rules::margin);
+  check(site, key + ".dipole_margin", s.dipole_margin, rules::margin);
+  // A given unloading_time is a time > 0 (0 stands for "use unloading_orbits").
+  check(site, key + ".unloading_time", s.unloading_time,
+        site.given(key + ".unloading_time") ? rules::history_step : rules::optional_time);
+  if (s.unloading_time == 0.0) check(site, key + ".unloading_orbits", s.unloading_orbits, rules::orbit_count);
+  check(site, key + ".field_min", s.field_min, rules::optional_field);
+  check(site, key + ".magnetorquer_dipole", s.magnetorquer_dipole, rules::optional_dipole);
+  check(site, key + ".magnetorquer_saturation_dipole", s.magnetorquer_saturation_dipole, rules::optional_dipole);
+  check(site, key + ".magnetorquer_mass", s.magnetorquer_mass, rules::optional_mass);
+  check(site, key + ".magnetorquers", s.magnetorquers, rules::torquer_count);
+  check(site, key + ".initial_rate", s.initial_rate, rules::rate);
+  check(site, key + ".final_rate", s.final_rate, rules::rate);
   if (s.final_rate > s.initial_rate) {
-    fail(at, key + ".final_rate", rules::shown(s.final_rate, rules::rate),
+    if (!site.given(key + ".final_rate") && site.given(key + ".initial_rate")) {
+      fail(site, key + ".initial_rate", rules::shown(s.initial_rate, rules::rate),
+           "is below final_rate " + rules::shown(s.final_rate, rules::rate), "an initial rate >= final_rate");
+    }
+    fail(site, key + ".final_rate", rules::shown(s.final_rate, rules::rate),
          "is above initial_rate " + rules::shown(s.initial_rate, rules::rate), "a final rate <= initial_rate");
   }
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "../core/number_text.hpp"
 #include "satforge/core/constants.hpp"
 #include "satforge/core/math.hpp"
 #include "satforge/forces/gravity_model.hpp"
@@ -38,23 +39,8 @@ struct value_range {
   }
 };
 
-/// `x` with up to 15 significant digits (so 120.00000000000001 reads "120"): plain digits from
-/// 1e-5 to 1e12 ("0.1", "6878.137", "31557600"), an exponent outside ("3.986004415e+14").
-inline std::string number_text(double x) {
-  char buf[48];
-  const double a = std::abs(x);
-  if (x != 0.0 && std::isfinite(x) && (a >= 1e12 || a < 1e-5)) {
-    std::snprintf(buf, sizeof buf, "%.14e", x);
-    std::string s = buf;
-    const std::size_t e = s.find('e');
-    std::string mantissa = s.substr(0, e);
-    mantissa.erase(mantissa.find_last_not_of('0') + 1);
-    if (mantissa.back() == '.') mantissa.pop_back();
-    return mantissa + s.substr(e);
-  }
-  std::snprintf(buf, sizeof buf, "%.15g", x);
-  return buf;
-}
+/// Numbers in messages (core/number_text.hpp).
+using text_detail::number_text;
 
 /// `si` shown in the range's display unit, e.g. "6878.137 km", "97.4 deg", "0.001".
 inline std::string shown(double si, const value_range& range) {

@@ -20,21 +20,23 @@ namespace {
 namespace rules = case_rules;
 
 using settings_checks::check;
+using settings_checks::check_integer;
 using settings_checks::fail;
+using settings_checks::report_site;
 using settings_checks::quoted;
 using settings_checks::require_positive;
 
 std::string form_name(orbit_settings::form kind) { return std::string(orbit_form_names.to_string(kind)); }
 
-void validate_keplerian(const orbit_settings& o, const std::string& key) {
+void validate_keplerian(const orbit_settings& o, const std::string& key, const report_site& site) {
   const input_location& at = o.where;
-  check(at, key + ".semi_major_axis", o.semi_major_axis, rules::any_length);
-  check(at, key + ".eccentricity", o.eccentricity, rules::eccentricity);
-  check(at, key + ".inclination", o.inclination, rules::inclination);
-  check(at, key + ".raan", o.raan, rules::any_angle);
-  check(at, key + ".argument_of_periapsis", o.argument_of_periapsis, rules::any_angle);
+  check(site, key + ".semi_major_axis", o.semi_major_axis, rules::any_length);
+  check(site, key + ".eccentricity", o.eccentricity, rules::eccentricity);
+  check(site, key + ".inclination", o.inclination, rules::inclination);
+  check(site, key + ".raan", o.raan, rules::any_angle);
+  check(site, key + ".argument_of_periapsis", o.argument_of_periapsis, rules::any_angle);
   const std::string anomaly_key = key + (o.anomaly_is_mean ? ".mean_anomaly" : ".true_anomaly");
-  check(at, anomaly_key, o.anomaly, rules::any_angle);
+  check(site, anomaly_key, o.anomaly, rules::any_angle);
 
   const std::string e_text = rules::shown(o.eccentricity, rules::eccentricity);
   const std::string a_text = rules::shown(o.semi_major_axis, rules::any_length);
@@ -60,29 +62,30 @@ void validate_keplerian(const orbit_settings& o, const std::string& key) {
   }
 }
 
-void validate_orbit(const orbit_settings& o) {
+void validate_orbit(const orbit_settings& o, const input_locations& locations) {
   const std::string key = std::string("orbit.") + form_name(o.kind);
   const input_location& at = o.where;
+  const report_site site{locations, o.where};
   switch (o.kind) {
     case orbit_settings::form::keplerian:
-      validate_keplerian(o, key);
+      validate_keplerian(o, key, site);
       break;
     case orbit_settings::form::circular:
-      check(at, key + ".altitude", o.altitude, rules::altitude);
-      check(at, key + ".inclination", o.inclination, rules::inclination);
-      check(at, key + ".raan", o.raan, rules::any_angle);
-      check(at, key + ".argument_of_latitude", o.argument_of_latitude, rules::any_angle);
+      check(site, key + ".altitude", o.altitude, rules::altitude);
+      check(site, key + ".inclination", o.inclination, rules::inclination);
+      check(site, key + ".raan", o.raan, rules::any_angle);
+      check(site, key + ".argument_of_latitude", o.argument_of_latitude, rules::any_angle);
       break;
     case orbit_settings::form::cartesian: {
-      check(at, key + ".position", o.position, rules::any_length);
-      check(at, key + ".velocity", o.velocity, rules::any_velocity);
+      check(site, key + ".position", o.position, rules::any_length);
+      check(site, key + ".velocity", o.velocity, rules::any_velocity);
       if (o.position.norm() == 0.0) {
         fail(at, key + ".position", "[0, 0, 0]", "is the centre of the Earth", "a non-zero position");
       }
       bool supported = false;
       for (frame_id f : rules::initial_state_frames) supported = supported || f == o.frame;
       if (!supported) {
-        fail(at, key + ".frame", std::string(to_string(o.frame)), "is not supported for an initial state yet",
+        fail(site, key + ".frame", std::string(to_string(o.frame)), "is not supported for an initial state yet",
              rules::one_of(rules::frame_names(rules::initial_state_frames)));
       }
       break;
@@ -95,14 +98,15 @@ void validate_orbit(const orbit_settings& o) {
       }
       break;
   }
-  check(at, "orbit.gm", o.gm, rules::gm);
+  check(site, "orbit.gm", o.gm, rules::gm);
 }
 
 /// "'x'" (a name as in messages).
 
-void validate_propagation(const propagation_settings& p) {
+void validate_propagation(const propagation_settings& p, const input_locations& locations) {
   const input_location& at = p.where;
-  check(at, "propagation.position_tolerance", p.position_tolerance, rules::position_tolerance);
+  const report_site site{locations, p.where};
+  check(site, "propagation.position_tolerance", p.position_tolerance, rules::position_tolerance);
   if (p.eop.source == eop_source::file && p.eop.file.empty()) {
     fail(at, "propagation.eop", "''", "is empty", "default, none or the path of an EOP file");
   }
@@ -121,8 +125,8 @@ void validate_propagation(const propagation_settings& p) {
            expected + rules::shown(defaults.position_tolerance, rules::position_tolerance) + ")");
     }
   }
-  check(at, "propagation.duration", p.duration, rules::duration);
-  check(at, "propagation.step", p.step, rules::step);
+  check(site, "propagation.duration", p.duration, rules::duration);
+  check(site, "propagation.step", p.step, rules::step);
   if (p.step > p.duration) {
     fail(at, "propagation.step", rules::shown(p.step, rules::step),
          "is longer than propagation.duration (" + rules::shown(p.duration, rules::duration) + ")",
@@ -151,7 +155,7 @@ void validate_events(const propagation_settings& p, const epoch& start) {
   }
 }
 
-void validate_spacecraft(const spacecraft_settings& sc, const input_location& at) {
+void validate_spacecraft(const spacecraft_settings& sc, const report_site& at) {
   check(at, "spacecraft.mass", sc.mass, rules::mass);
   check(at, "spacecraft.drag_area", sc.drag_area, rules::area);
   check(at, "spacecraft.drag_coefficient", sc.drag_coefficient, rules::drag_coefficient);
@@ -176,34 +180,43 @@ void validate_gravity_file(const gravity_settings& g, const input_location& at) 
   }
 }
 
-void validate_gravity(const gravity_settings& g, const input_location& case_file) {
+void validate_gravity(const gravity_settings& g, const input_location& case_file, const input_locations& locations) {
   const input_location& at = g.where.line > 0 ? g.where : case_file;
+  const report_site site{locations, at};
   const rules::gravity_model_rule& rule = rules::find_gravity_model(g.model);
   const std::string model(to_string(g.model));
   if (g.model != gravity_model_kind::file && !g.file.empty()) {
     fail(at, "forces.gravity.file", quoted(g.file), "is given with model " + model,
          "either model (a shipped field) or file (model 'file')");
   }
-  if (!rule.has_degree) return;  // GM only: degree and order are not used
-  if (g.model == gravity_model_kind::file) validate_gravity_file(g, at);
-  if (g.degree < rule.min_degree || g.degree > rule.max_degree) {
-    fail(at, "forces.gravity.degree", std::to_string(g.degree), "is out of range for model " + model,
-         rules::degree_expected(rule));
+  if (!rule.has_degree) {
+    // GM only: degree and order are not used (a case file that gives them is wrong).
+    for (const std::string key : {"forces.gravity.degree", "forces.gravity.order"}) {
+      if (site.given(key)) fail(site, key, "", "is given for model " + model, "no degree or order for " + model + " (GM only)");
+    }
+    return;
   }
+  check_integer(site, "forces.gravity.degree", g.degree, rule.min_degree, rule.max_degree, rules::degree_expected(rule));
+  if (g.model == gravity_model_kind::file) validate_gravity_file(g, at);
   const std::string expected = rules::order_expected(rule, g.degree);
   if (g.order < 0 || (rule.zonal_only && g.order != 0)) {
-    fail(at, "forces.gravity.order", std::to_string(g.order), "is out of range", expected);
+    fail(site, "forces.gravity.order", std::to_string(g.order), "is out of range", expected);
   }
   if (g.order > g.degree) {
-    fail(at, "forces.gravity.order", std::to_string(g.order),
+    fail(site, "forces.gravity.order", std::to_string(g.order),
          "is greater than the degree (" + std::to_string(g.degree) + ")", expected);
   }
 }
 
-void validate_forces(const force_settings& f, const input_location& at) {
-  validate_gravity(f.gravity, at);
-  check(at, "forces.srp.solar_pressure", f.srp.solar_pressure, rules::solar_pressure);
-  check(at, "forces.srp.earth_radius", f.srp.earth_radius, rules::shadow_earth_radius);
+void validate_forces(const force_settings& f, const input_location& at, const input_locations& locations) {
+  const report_site site{locations, at};
+  validate_gravity(f.gravity, at, locations);
+  if (site.given("forces.srp.solar_irradiance")) {
+    // Given as the irradiance S (the pressure is S / c): checked as written.
+    check(site, "forces.srp.solar_irradiance", f.srp.solar_pressure * constants::speed_of_light, rules::solar_irradiance);
+  }
+  check(site, "forces.srp.solar_pressure", f.srp.solar_pressure, rules::solar_pressure);
+  check(site, "forces.srp.earth_radius", f.srp.earth_radius, rules::shadow_earth_radius);
   if (f.ephemeris.source == ephemeris_source::file && f.ephemeris.file.empty()) {
     const input_location& where = f.ephemeris.where.file.empty() ? at : f.ephemeris.where;
     fail(where, "forces.ephemeris.file", "''", "is empty", "the path of a JPL SPK file");
@@ -287,18 +300,61 @@ void validate_propagator_fit(const case_settings& c) {
   }
 }
 
+/// The optical fractions of `s` (and its C_D when `with_cd`) and their sum, at `key` (the surface
+/// map or the panel).
+void check_surface(const report_site& site, const std::string& key, const surface_properties& s, bool with_cd) {
+  if (with_cd) check(site, key + ".drag_coefficient", s.drag_coefficient, rules::drag_coefficient);
+  check(site, key + ".absorptivity", s.absorptivity, rules::fraction);
+  check(site, key + ".specular_reflectivity", s.specular_reflectivity, rules::fraction);
+  check(site, key + ".diffuse_reflectivity", s.diffuse_reflectivity, rules::fraction);
+  const double sum = s.absorptivity + s.specular_reflectivity + s.diffuse_reflectivity;
+  if (std::abs(sum - 1.0) > surface_properties::optical_sum_tolerance) {
+    throw invalid_input(site.at(key).describe() + ": " + key + ": absorptivity " + rules::number_text(s.absorptivity) +
+                        " + specular_reflectivity " + rules::number_text(s.specular_reflectivity) +
+                        " + diffuse_reflectivity " + rules::number_text(s.diffuse_reflectivity) + " = " +
+                        rules::number_text(sum) + ": expected optical fractions that sum to 1 (defaults: absorptivity 1, "
+                        "the others 0)");
+  }
+}
+
+/// The values of the panels and components at their positions (their own validate() follows).
+void check_parts(const spacecraft_model_settings& m, const report_site& site) {
+  check_surface(site, "spacecraft.surface", m.surface, false);
+  for (std::size_t i = 0; i < m.panels.size(); ++i) {
+    const std::string key = "spacecraft.panels[" + std::to_string(i) + "]";
+    check(site, key + ".area", m.panels[i].area, rules::area);
+    check_surface(site, key, m.panels[i].surface(), true);
+  }
+  for (std::size_t i = 0; i < m.components.size(); ++i) {
+    const mass_component& k = m.components[i];
+    const std::string key = "spacecraft.components[" + std::to_string(i) + "]";
+    check(site, key + ".mass", k.mass, rules::component_mass);
+    switch (k.shape) {
+      case component_shape::point_mass: break;
+      case component_shape::cylinder_shell:
+        check(site, key + ".radius", k.radius, rules::component_size);
+        check(site, key + ".length", k.length, rules::component_size);
+        break;
+      case component_shape::solid_box:
+      case component_shape::box_shell: check(site, key + ".box", k.size, rules::component_size); break;
+    }
+  }
+}
+
 void validate_spacecraft_model(const case_settings& c) {
   const spacecraft_model_settings& m = c.spacecraft_model;
   const input_location& at = m.where;
+  const report_site site{c.locations, m.where};
   bool torques = false;
   for (const analysis_settings& a : c.analyses) torques = torques || analysis_info_of(a.parameters).uses_spacecraft_model;
   if (torques && !m.has_body && m.panels.empty()) {
     fail(at, "spacecraft", "'(no body, no panels)'", "has no geometry for the torque analyses",
          "spacecraft.body or spacecraft.panels");
   }
-  if (m.has_body) check(at, "spacecraft.body.box", m.body_size, rules::body_size);
-  check(at, "spacecraft.body.corner", m.body_corner, rules::body_position);
-  check(at, "spacecraft.residual_dipole", m.residual_dipole, rules::any_dipole);
+  if (m.has_body) check(site, "spacecraft.body.box", m.body_size, rules::body_size);
+  check(site, "spacecraft.body.corner", m.body_corner, rules::body_position);
+  check(site, "spacecraft.residual_dipole", m.residual_dipole, rules::any_dipole);
+  check_parts(m, site);
   try {
     m.surface.validate();
     for (const panel& p : m.panels) p.validate();
@@ -327,15 +383,15 @@ void validate_output(const output_settings& out, const input_location& at) {
   }
 }
 
-void validate_space_weather(const space_weather_settings& w, const input_location& at) {
+void validate_space_weather(const space_weather_settings& w, const input_location& where, const report_site& at) {
   const std::string key = "environment.space_weather";
   using source = space_weather_settings::source;
   switch (w.kind) {
     case source::file:
-      if (w.file.empty()) fail(at, key + ".file", "''", "is empty", "default or the path of a space-weather file");
+      if (w.file.empty()) fail(where, key + ".file", "''", "is empty", "default or the path of a space-weather file");
       if (!std::isnan(w.predicted_ap)) check(at, key + ".predicted_ap", w.predicted_ap, rules::geomagnetic_index);
       if (!std::isnan(w.predicted_ap) && !w.fallback_to_predictions) {
-        fail(at, key + ".predicted_ap", rules::shown(w.predicted_ap, rules::geomagnetic_index),
+        fail(where, key + ".predicted_ap", rules::shown(w.predicted_ap, rules::geomagnetic_index),
              "is given without the fallback to predictions", "predicted_ap only with fallback_to_predictions: true");
       }
       return;
@@ -356,18 +412,18 @@ void validate_space_weather(const space_weather_settings& w, const input_locatio
         check(at, k + ".dstdtc", c.dstdtc, rules::jb2008_temperature_change);
         return;
       }
-      if (w.jb2008_solfsmy.empty()) fail(at, key + ".jb2008.solfsmy", "''", "is empty", "default or the path of a SOLFSMY.TXT");
-      if (w.jb2008_dtcfile.empty()) fail(at, key + ".jb2008.dtcfile", "''", "is empty", "default or the path of a DTCFILE.TXT");
+      if (w.jb2008_solfsmy.empty()) fail(where, key + ".jb2008.solfsmy", "''", "is empty", "default or the path of a SOLFSMY.TXT");
+      if (w.jb2008_dtcfile.empty()) fail(where, key + ".jb2008.dtcfile", "''", "is empty", "default or the path of a DTCFILE.TXT");
       return;
     }
     case source::monthly_table: {
       check(at, key + ".ap", w.ap, rules::geomagnetic_index);
-      if (w.monthly_f107.empty()) fail(at, key + ".monthly_f107", "{}", "is empty", "12 monthly F10.7 values per year");
+      if (w.monthly_f107.empty()) fail(where, key + ".monthly_f107", "{}", "is empty", "12 monthly F10.7 values per year");
       int previous = w.monthly_f107.begin()->first - 1;
       for (const auto& [year, values] : w.monthly_f107) {
         const std::string year_key = key + ".monthly_f107." + std::to_string(year);
         if (year != previous + 1) {
-          fail(at, year_key, std::to_string(year), "does not follow " + std::to_string(previous), "consecutive years");
+          fail(where, year_key, std::to_string(year), "does not follow " + std::to_string(previous), "consecutive years");
         }
         previous = year;
         for (std::size_t m = 0; m < values.size(); ++m) {
@@ -381,14 +437,17 @@ void validate_space_weather(const space_weather_settings& w, const input_locatio
 
 }  // namespace
 
-void environment_settings::validate() const {
+void environment_settings::validate() const { validate(input_locations{}); }
+
+void environment_settings::validate(const input_locations& locations) const {
   const input_location& at = where;
+  const report_site site{locations, where};
   const atmosphere_settings& a = atmosphere;
-  check(at, "environment.harris_priester_exponent", a.harris_priester_exponent, rules::cosine_exponent);
+  check(site, "environment.harris_priester_exponent", a.harris_priester_exponent, rules::cosine_exponent);
   if (a.model == atmosphere_kind::simple_exponential) {
-    check(at, "environment.rho0", a.rho0, rules::density);
-    check(at, "environment.h0", a.h0, rules::reference_height);
-    check(at, "environment.scale_height", a.scale_height, rules::scale_height);
+    check(site, "environment.rho0", a.rho0, rules::density);
+    check(site, "environment.h0", a.h0, rules::reference_height);
+    check(site, "environment.scale_height", a.scale_height, rules::scale_height);
   } else {
     const std::string problem = "is given for atmosphere " + std::string(to_string(a.model));
     const std::string expected = "rho0, h0 and scale_height only with atmosphere: simple_exponential (else 0)";
@@ -402,18 +461,18 @@ void environment_settings::validate() const {
     fail(at, "environment.space_weather.jb2008", "{...}", "is given for atmosphere " + std::string(to_string(a.model)),
          "space_weather: {jb2008: ...} only with atmosphere: jb2008");
   }
-  validate_space_weather(space_weather, at);
+  validate_space_weather(space_weather, at, site);
 }
 
 void case_settings::validate() const {
   const input_location case_file{file, 0, 0, {}};
   if (name.empty()) fail(case_file, "name", "''", "is empty", "a case name");
-  validate_orbit(orbit);
-  validate_propagation(propagation);
+  validate_orbit(orbit, locations);
+  validate_propagation(propagation, locations);
   validate_events(propagation, start);
-  validate_spacecraft(spacecraft, case_file);
-  validate_forces(forces, case_file);
-  environment.validate();
+  validate_spacecraft(spacecraft, report_site{locations, case_file});
+  validate_forces(forces, case_file, locations);
+  environment.validate(locations);
   validate_propagator_fit(*this);
   if (analyses.empty()) fail(case_file, "analyses", "[]", "is empty", "at least one analysis, e.g. propagate");
   for (std::size_t i = 0; i < analyses.size(); ++i) validate_analysis(analyses[i], i, *this);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "case_rules.hpp"
+#include "settings_checks.hpp"
 #include "satforge/core/constants.hpp"
 #include "satforge/core/errors.hpp"
 #include "satforge/core/math.hpp"
@@ -25,15 +26,40 @@ constexpr double km = 1e3;
 const brouwer_lyddane_model earth{};  // EGM96 GM, R, J2 (the defaults)
 const char* const theory = "mean elements, secular J2 (first order; node rate with the J2^2 term; EGM96 GM, R, J2)";
 
-[[noreturn]] void fail(const std::string& key, const std::string& name, const std::string& value,
+/// Where the design checks report: the key prefix ("design sso" on the CLI,
+/// "analyses[0].design_sso" in a case) and, in a case, the reader's locations and the analysis's
+/// position (messages then start with the position).
+struct design_key {
+  std::string key;
+  const input_locations* locations = nullptr;
+  input_location where;
+
+  /// "x.yaml:12:5: " in a case, "" on the CLI.
+  std::string prefix() const { return locations ? where.describe() + ": " : std::string(); }
+  /// Whether the case file gave `name`.
+  bool given(const std::string& name) const { return locations && locations->has(key + "." + name); }
+  settings_checks::report_site site() const { return {*locations, where}; }
+};
+
+[[noreturn]] void fail(const design_key& key, const std::string& name, const std::string& value,
                        const std::string& expected) {
-  throw invalid_input(key + "." + name + ": value '" + value + "' is invalid: expected " + expected);
+  throw invalid_input(key.prefix() + key.key + "." + name + ": value '" + value + "' is invalid: expected " + expected);
 }
 
 bool given(double x) { return !std::isnan(x); }
 
-void check_range(const std::string& key, const std::string& name, double x, const rules::value_range& range) {
+/// A value the case file gave is reported at its position as written (as the reader would).
+void check_range(const design_key& key, const std::string& name, double x, const rules::value_range& range) {
+  if (key.given(name)) settings_checks::check(key.site(), key.key + "." + name, x, range);
   if (!range.contains(x)) fail(key, name, rules::shown(x, range), std::string(range.expected));
+}
+
+/// An integer of the case file in [lower, upper], reported at its position.
+void check_given_integer(const design_key& key, const std::string& name, int x, int lower, int upper) {
+  if (key.given(name)) {
+    settings_checks::check_integer(key.site(), key.key + "." + name, x, lower, upper,
+                                   "an integer in [" + std::to_string(lower) + ", " + std::to_string(upper) + "]");
+  }
 }
 
 double nodal_period(const brouwer_mean_elements& m) {
@@ -48,9 +74,7 @@ std::string hours_text(double h) {
   return buf;
 }
 
-}  // namespace
-
-void validate_design(const design_sso_settings& s, const std::string& key) {
+void check_design(const design_sso_settings& s, const design_key& key) {
   if (given(s.altitude) == given(s.inclination))
     fail(key, given(s.altitude) ? "inclination" : "altitude", given(s.altitude) ? rules::shown(s.inclination, rules::inclination) : "(none)",
          "exactly one of altitude (-> inclination) and inclination (-> altitude)");
@@ -61,7 +85,9 @@ void validate_design(const design_sso_settings& s, const std::string& key) {
   check_range(key, "beta_days", s.beta_days, rules::beta_days);
 }
 
-void validate_design(const design_rgt_settings& s, const std::string& key) {
+void check_design(const design_rgt_settings& s, const design_key& key) {
+  check_given_integer(key, "revolutions", s.revolutions, 1, 10000);
+  check_given_integer(key, "days", s.days, 1, 100);
   if ((s.revolutions > 0) != (s.days > 0))
     fail(key, s.revolutions > 0 ? "days" : "revolutions", "(none)",
          "both revolutions and days (one solution) or neither (search min_altitude..max_altitude)");
@@ -69,9 +95,14 @@ void validate_design(const design_rgt_settings& s, const std::string& key) {
   if (s.days < 0) fail(key, "days", std::to_string(s.days), "an integer > 0");
   check_range(key, "min_altitude", s.min_altitude, rules::altitude);
   check_range(key, "max_altitude", s.max_altitude, rules::altitude);
+  if (s.max_altitude < s.min_altitude && key.given("max_altitude")) {
+    settings_checks::fail(key.site(), key.key + ".max_altitude", "", "is below min_altitude",
+                          "a length >= min_altitude (" + rules::shown(s.min_altitude, rules::altitude) + ")");
+  }
   if (s.max_altitude < s.min_altitude)
     fail(key, "max_altitude", rules::shown(s.max_altitude, rules::altitude),
          "a length >= min_altitude (" + rules::shown(s.min_altitude, rules::altitude) + ")");
+  check_given_integer(key, "max_days", s.max_days, 1, 100);
   if (s.max_days < 1 || s.max_days > 100) fail(key, "max_days", std::to_string(s.max_days), "an integer in [1, 100]");
   if (!s.sun_synchronous) {
     if (!given(s.inclination)) fail(key, "inclination", "(none)", "an inclination when sun_synchronous is false");
@@ -83,13 +114,13 @@ void validate_design(const design_rgt_settings& s, const std::string& key) {
   check_range(key, "eccentricity", s.eccentricity, rules::design_eccentricity);
 }
 
-void validate_design(const design_frozen_settings& s, const std::string& key) {
+void check_design(const design_frozen_settings& s, const design_key& key) {
   if (!given(s.altitude)) fail(key, "altitude", "(none)", "an altitude, e.g. 800 km");
   check_range(key, "altitude", s.altitude, rules::altitude);
   if (given(s.inclination)) check_range(key, "inclination", s.inclination, rules::inclination);
 }
 
-void validate_design(const design_walker_settings& s, const std::string& key) {
+void check_design(const design_walker_settings& s, const design_key& key) {
   walker_pattern w;
   w.inclination = given(s.inclination) ? s.inclination : 0.0;
   try {
@@ -110,11 +141,21 @@ void validate_design(const design_walker_settings& s, const std::string& key) {
   try {
     walker_constellation(w);
   } catch (const invalid_input& e) {
-    throw invalid_input(key + ".pattern: value '" + s.pattern + "' is invalid: " +
+    throw invalid_input(key.prefix() + key.key + ".pattern: value '" + s.pattern + "' is invalid: " +
                         std::string(e.what()).substr(std::string("walker_constellation: ").size()) +
                         "; expected 'i:t/p/f' with p dividing t and 0 <= f < p, e.g. '56:24/3/1'");
   }
 }
+
+/// The key of the CLI's checks (no case file: messages start with the key).
+design_key cli_key(const std::string& key) { return {key, nullptr, {}}; }
+
+}  // namespace
+
+void validate_design(const design_sso_settings& s, const std::string& key) { check_design(s, cli_key(key)); }
+void validate_design(const design_rgt_settings& s, const std::string& key) { check_design(s, cli_key(key)); }
+void validate_design(const design_frozen_settings& s, const std::string& key) { check_design(s, cli_key(key)); }
+void validate_design(const design_walker_settings& s, const std::string& key) { check_design(s, cli_key(key)); }
 
 report_section run_design_sso(const design_sso_settings& s, const epoch& at) {
   report_section out;
@@ -257,14 +298,11 @@ report_section run_design_walker(const design_walker_settings& s) {
 
 namespace {
 
-/// validate_design with the analysis's location in front of its message.
+/// The design checks of a case's analysis: messages start with the analysis's position, a value
+/// the case file gave is reported at its own position as written.
 template <class Settings>
 void validate_design_at(const Settings& s, const analysis_check& c) {
-  try {
-    validate_design(s, c.key);
-  } catch (const invalid_input& e) {
-    throw invalid_input(c.where.describe() + ": " + e.what());
-  }
+  check_design(s, design_key{c.key, &c.settings.locations, c.where});
 }
 
 }  // namespace
@@ -272,7 +310,20 @@ void validate_design_at(const Settings& s, const analysis_check& c) {
 void analysis_entry<design_sso_settings>::validate(const design_sso_settings& s, const analysis_check& c) { validate_design_at(s, c); }
 void analysis_entry<design_rgt_settings>::validate(const design_rgt_settings& s, const analysis_check& c) { validate_design_at(s, c); }
 void analysis_entry<design_frozen_settings>::validate(const design_frozen_settings& s, const analysis_check& c) { validate_design_at(s, c); }
-void analysis_entry<design_walker_settings>::validate(const design_walker_settings& s, const analysis_check& c) { validate_design_at(s, c); }
+void analysis_entry<design_walker_settings>::validate(const design_walker_settings& s, const analysis_check& c) {
+  const design_key key{c.key, &c.settings.locations, c.where};
+  if (!key.given("pattern")) return validate_design_at(s, c);
+  // A pattern from a case file: the values' ranges at their positions, then the pattern as a whole
+  // (whatever the constellation check finds is reported at the pattern).
+  if (key.given("inclination")) check_range(key, "inclination", s.inclination, rules::inclination);
+  if (key.given("altitude")) check_range(key, "altitude", s.altitude, rules::altitude);
+  try {
+    check_design(s, cli_key(c.key));
+  } catch (const invalid_input& e) {
+    settings_checks::fail(key.site(), c.key + ".pattern", s.pattern, "is not a valid pattern (" + std::string(e.what()) + ")",
+                          "'i:t/p/f' with p dividing t and 0 <= f < p, e.g. '56:24/3/1'");
+  }
+}
 
 report_section analysis_entry<design_sso_settings>::run(const design_sso_settings& s, analysis_context& context) {
   return run_design_sso(s, context.settings().start);

@@ -316,24 +316,26 @@ report_section analysis_entry<disturbance_torques_settings>::run(const disturban
 using settings_checks::check;
 using settings_checks::fail;
 using settings_checks::quoted;
+using settings_checks::report_site;
 namespace rules = case_rules;
 
 void analysis_entry<disturbance_torques_settings>::validate(const disturbance_torques_settings& t, const analysis_check& c) {
   const input_location& at = c.where;
+  const report_site site{c.settings.locations, c.where};
   const std::string& key = c.key;
-  check(at, key + ".density", t.density, rules::worst_density);
-  check(at, key + ".solar_pressure", t.solar_pressure, rules::solar_pressure);
-  check(at, key + ".velocity_direction", t.velocity_direction, rules::direction_component);
-  check(at, key + ".sun_direction", t.sun_direction, rules::direction_component);
-  check(at, key + ".drag_area", t.drag_area, rules::reference_area);
-  check(at, key + ".srp_area", t.srp_area, rules::reference_area);
-  check(at, key + ".gravity_gradient_angle", t.gravity_gradient_angle, rules::tilt_angle);
-  check(at, key + ".orbits", t.orbits, rules::orbit_count);
+  check(site, key + ".density", t.density, rules::worst_density);
+  check(site, key + ".solar_pressure", t.solar_pressure, rules::solar_pressure);
+  check(site, key + ".velocity_direction", t.velocity_direction, rules::direction_component);
+  check(site, key + ".sun_direction", t.sun_direction, rules::direction_component);
+  check(site, key + ".drag_area", t.drag_area, rules::reference_area);
+  check(site, key + ".srp_area", t.srp_area, rules::reference_area);
+  check(site, key + ".gravity_gradient_angle", t.gravity_gradient_angle, rules::tilt_angle);
+  check(site, key + ".orbits", t.orbits, rules::orbit_count);
   if (t.mode == torque_analysis_mode::time_history && t.orbits < 1.0) {
-    fail(at, key + ".orbits", rules::number_text(t.orbits), "is less than one orbit",
+    fail(site, key + ".orbits", rules::number_text(t.orbits), "is less than one orbit",
          "at least 1 orbit for mode time_history (the statistics are over whole orbits)");
   }
-  check(at, key + ".step", t.step, rules::history_step);
+  check(site, key + ".step", t.step, rules::history_step);
   for (std::size_t i = 0; i < t.compare.size(); ++i) {
     const std::string name(to_string(t.compare[i].first));
     for (std::size_t j = 0; j < i; ++j) {
@@ -341,7 +343,7 @@ void analysis_entry<disturbance_torques_settings>::validate(const disturbance_to
         fail(at, key + ".compare." + name, quoted(name), "is compared twice", "each torque at most once");
       }
     }
-    check(at, key + ".compare." + name, t.compare[i].second, rules::compared_torque);
+    check(site, key + ".compare." + name, t.compare[i].second, rules::compared_torque);
   }
 }
 

@@ -358,13 +358,26 @@ report_section analysis_entry<impacts_analysis_settings>::run(const impacts_anal
 
 // --- validate(): the settings of each environment analysis -------------------------------------
 
+using settings_checks::check;
+using settings_checks::check_integer;
 using settings_checks::fail;
-using settings_checks::require_positive;
+using settings_checks::report_site;
 namespace rules = case_rules;
+
+namespace {
+
+/// Each value of the list `key` (key[0], key[1], ...) inside `range`.
+void check_each(const report_site& site, const std::string& key, const std::vector<double>& values,
+                const rules::value_range& range) {
+  for (std::size_t i = 0; i < values.size(); ++i) check(site, key + "[" + std::to_string(i) + "]", values[i], range);
+}
+
+}  // namespace
 
 void analysis_entry<atomic_oxygen_analysis_settings>::validate(const atomic_oxygen_analysis_settings& ao,
                                                                const analysis_check& c) {
-  require_positive(c.where, c.key + ".step", ao.step, "a time > 0, e.g. 60 s");
+  const report_site site{c.settings.locations, c.where};
+  check(site, c.key + ".step", ao.step, rules::step);
   if ((ao.first_year == 0) != (ao.last_year == 0) || ao.last_year < ao.first_year) {
     fail(c.where, c.key + ".years", std::to_string(ao.first_year) + "-" + std::to_string(ao.last_year),
          "is not a range of years", "first-last with first <= last, e.g. 2005-2009");
@@ -372,33 +385,43 @@ void analysis_entry<atomic_oxygen_analysis_settings>::validate(const atomic_oxyg
   if (!(ao.normal.norm() > 0.0 && ao.normal.allFinite())) {
     fail(c.where, c.key + ".normal", "[0, 0, 0]", "is not a direction", "a non-zero vector");
   }
-  for (double d : ao.reference_depths) require_positive(c.where, c.key + ".reference_depths", d, "depths > 0");
+  check_each(site, c.key + ".reference.depths", ao.reference_depths, rules::erosion_depth);
 }
 
 void analysis_entry<meteoroids_analysis_settings>::validate(const meteoroids_analysis_settings& m, const analysis_check& c) {
-  require_positive(c.where, c.key + ".density", m.density, "a density > 0, e.g. 2.5 g/cm^3");
-  for (double x : m.masses) require_positive(c.where, c.key + ".masses", x, "masses > 0, e.g. 1e-6 g");
+  const report_site site{c.settings.locations, c.where};
+  check_each(site, c.key + ".masses", m.masses, rules::meteoroid_mass);
+  check(site, c.key + ".density", m.density, rules::density);
 }
 
 void analysis_entry<debris_analysis_settings>::validate(const debris_analysis_settings& d, const analysis_check& c) {
-  require_positive(c.where, c.key + ".density", d.density, "a density > 0, e.g. 2.7 g/cm^3");
-  for (double x : d.diameters) require_positive(c.where, c.key + ".diameters", x, "diameters > 0, e.g. 0.01 cm");
-  if (!std::isnan(d.solar_flux) && !rules::solar_flux.contains(d.solar_flux)) {
-    fail(c.where, c.key + ".solar_flux", rules::number_text(d.solar_flux), "is out of range", rules::solar_flux.expected);
+  const report_site site{c.settings.locations, c.where};
+  check_each(site, c.key + ".diameters", d.diameters, rules::debris_diameter);
+  if (d.year != 0) {
+    check_integer(site, c.key + ".year", d.year, 1988, 2100, "a year in [1988, 2100] (NASA-91 growth laws start in 1988)");
   }
+  if (!std::isnan(d.solar_flux)) check(site, c.key + ".solar_flux", d.solar_flux, rules::solar_flux);
+  check(site, c.key + ".density", d.density, rules::density);
 }
 
 void analysis_entry<impacts_analysis_settings>::validate(const impacts_analysis_settings& im, const analysis_check& c) {
-  require_positive(c.where, c.key + ".impact_strength", im.impact_strength, "an energy > 0, e.g. 0.78 J");
-  require_positive(c.where, c.key + ".area", im.area, "an area > 0, e.g. 1 m^2");
-  require_positive(c.where, c.key + ".mission_duration", im.mission_duration, "a time > 0, e.g. 5 years");
-  if (im.wall_thickness < 0.0) {
-    fail(c.where, c.key + ".wall_thickness", rules::number_text(im.wall_thickness), "is negative", "a length >= 0");
-  }
-  for (const impact_particle_settings& p : im.particles) {
-    require_positive(c.where, c.key + ".particles.speed", p.speed, "a speed > 0, e.g. 10 km/s");
+  const report_site site{c.settings.locations, c.where};
+  check(site, c.key + ".impact_strength", im.impact_strength, rules::impact_strength);
+  check(site, c.key + ".area", im.area, rules::exposed_area);
+  check(site, c.key + ".mission_duration", im.mission_duration, rules::duration);
+  check(site, c.key + ".wall_thickness", im.wall_thickness, rules::wall_thickness);
+  for (std::size_t i = 0; i < im.particles.size(); ++i) {
+    const impact_particle_settings& p = im.particles[i];
+    const std::string key = c.key + ".particles[" + std::to_string(i) + "]";
+    if (site.given(key + ".mass") || p.mass != 0.0) {
+      check(site, key + ".mass", p.mass, rules::meteoroid_mass);
+    } else if (site.given(key + ".diameter") || p.diameter != 0.0 || p.density != 0.0) {
+      check(site, key + ".diameter", p.diameter, rules::debris_diameter);
+      check(site, key + ".density", p.density, rules::density);
+    }
+    check(site, key + ".speed", p.speed, rules::impact_speed);
     if (!(p.mass > 0.0) && !(p.diameter > 0.0 && p.density > 0.0)) {
-      fail(c.where, c.key + ".particles", "'" + p.name + "'", "has neither a mass nor a diameter and density",
+      fail(c.where, key, "'" + p.name + "'", "has neither a mass nor a diameter and density",
            "mass, or diameter and density");
     }
   }

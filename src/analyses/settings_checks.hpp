@@ -19,6 +19,42 @@ namespace satforge::settings_checks {
                       std::string(expected));
 }
 
+/// Where validate() reports a key: the position the case reader recorded for it (the value in the
+/// case file, e.g. x.yaml:7:35) with the value as written there, else `fallback` and the value
+/// as validate() shows it (settings built in C++ or Python, or a key the file left out).
+struct report_site {
+  const input_locations& locations;
+  input_location fallback;
+
+  /// The position of `key`.
+  input_location at(const std::string& key) const { return locations.at(key, fallback); }
+  /// `key`'s value for a message: as written in the file ('500 km'), else `shown`.
+  std::string value(const std::string& key, const std::string& shown) const {
+    const input_locations::entry* e = locations.find(key);
+    return e ? "'" + e->written + "'" : shown;
+  }
+  /// Whether the case file gave `key`.
+  bool given(const std::string& key) const { return locations.has(key); }
+};
+
+/// Throws "<where>: <key>: value <value> <problem>: expected <expected>" at `key`'s position, with
+/// its value as written when the case file gave it (`shown` otherwise).
+[[noreturn]] inline void fail(const report_site& site, const std::string& key, const std::string& shown,
+                              const std::string& problem, std::string_view expected) {
+  fail(site.at(key), key, site.value(key, shown), problem, expected);
+}
+
+/// Throws unless `value` is inside `range`: "value '<as written>' is out of range: expected ..."
+/// at the value's position in the case file, or the value in the range's display unit.
+inline void check(const report_site& site, const std::string& key, double value, const case_rules::value_range& range) {
+  if (!range.contains(value)) fail(site, key, case_rules::shown(value, range), "is out of range", range.expected);
+}
+
+/// Each component of `value` inside `range` (key[0], key[1], key[2]).
+inline void check(const report_site& site, const std::string& key, const vec3& value, const case_rules::value_range& range) {
+  for (int i = 0; i < 3; ++i) check(site, key + "[" + std::to_string(i) + "]", value[i], range);
+}
+
 /// Throws unless `value` is inside `range`.
 inline void check(const input_location& where, const std::string& key, double value, const case_rules::value_range& range) {
   if (!range.contains(value)) fail(where, key, case_rules::shown(value, range), "is out of range", range.expected);
@@ -27,6 +63,12 @@ inline void check(const input_location& where, const std::string& key, double va
 /// Each component of `value` inside `range` (key[0], key[1], key[2]).
 inline void check(const input_location& where, const std::string& key, const vec3& value, const case_rules::value_range& range) {
   for (int i = 0; i < 3; ++i) check(where, key + "[" + std::to_string(i) + "]", value[i], range);
+}
+
+/// Throws unless `value` is in [lower, upper] ("value '8' is out of range: expected <expected>").
+inline void check_integer(const report_site& site, const std::string& key, int value, int lower, int upper,
+                          std::string_view expected) {
+  if (value < lower || value > upper) fail(site, key, std::to_string(value), "is out of range", expected);
 }
 
 /// 'name' (a name in a message).

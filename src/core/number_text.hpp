@@ -1,6 +1,7 @@
 #pragma once
 /// @file number_text.hpp  (internal to src/) Numbers and vectors as short text for error messages
 /// and report notes, with a chosen number of significant digits (printf %.*g).
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -14,6 +15,24 @@ template <int Digits>
 std::string significant_digits(double x) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*g", Digits, x);
+  return buf;
+}
+
+/// `x` with up to 15 significant digits (so 120.00000000000001 reads "120"): plain digits from
+/// 1e-5 to 1e12 ("0.1", "6878.137", "31557600"), an exponent outside ("3.986004415e+14").
+inline std::string number_text(double x) {
+  char buf[48];
+  const double a = std::abs(x);
+  if (x != 0.0 && std::isfinite(x) && (a >= 1e12 || a < 1e-5)) {
+    std::snprintf(buf, sizeof buf, "%.14e", x);
+    std::string s = buf;
+    const std::size_t e = s.find('e');
+    std::string mantissa = s.substr(0, e);
+    mantissa.erase(mantissa.find_last_not_of('0') + 1);
+    if (mantissa.back() == '.') mantissa.pop_back();
+    return mantissa + s.substr(e);
+  }
+  std::snprintf(buf, sizeof buf, "%.15g", x);
   return buf;
 }
 

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "../analyses/case_rules.hpp"
+#include "../core/number_text.hpp"
 #include "did_you_mean.hpp"
 #include "event_reader.hpp"
 #include "satforge/analyses/analysis_registry.hpp"
@@ -28,9 +29,11 @@
 namespace satforge {
 namespace {
 
+using io_detail::read_choice;
 using io_detail::yaml_map;
 using io_detail::yaml_value;
 namespace rules = case_rules;
+using text_detail::number_text;
 
 // Case-file default units of plain numbers (cases/README.md, "Units").
 constexpr std::string_view length_unit = "km";
@@ -42,6 +45,15 @@ constexpr std::string_view mass_unit = "kg";
 constexpr std::string_view area_unit = "m^2";
 /// propagation.position_tolerance: plain numbers in m (not km: tolerances are small).
 constexpr std::string_view tolerance_unit = "m";
+
+/// What a density is (the reader's message for a value that is no density).
+constexpr std::string_view density_expected = "a density > 0, e.g. 3.614e-13 kg/m^3";
+
+/// `si` in `unit` for a report note, e.g. "86400 s", "6378.137 km", "2.2" (no unit).
+std::string quantity_text(double si, dimension dim, std::string_view unit) {
+  if (unit.empty()) return number_text(si);
+  return number_text(si / unit_factor(unit, dim)) + " " + std::string(unit);
+}
 
 template <std::size_t N>
 std::vector<std::string_view> to_vector(const std::array<std::string_view, N>& a) {
@@ -150,8 +162,8 @@ class case_reader {
     return fallback;
   }
 
-  /// An integer in [lower, upper]; `expected` says which (and why).
-  static int read_integer(const yaml_value& v, int lower, int upper, const std::string& expected) {
+  /// An integer (its range is validate()'s); `expected` says which (and why).
+  static int read_integer(const yaml_value& v, const std::string& expected) {
     const std::string text = v.as_text(expected);
     double x = 0.0;
     try {
@@ -160,15 +172,16 @@ class case_reader {
       v.fail("value '" + text + "' is not an integer", expected);
     }
     if (x != std::floor(x)) v.fail("value '" + text + "' is not an integer", expected);
-    if (x < lower || x > upper) v.fail("value '" + text + "' is out of range", expected);
+    // Beyond an int it cannot be held, let alone be in range.
+    if (std::abs(x) > std::numeric_limits<int>::max()) v.fail("value '" + text + "' is out of range", expected);
     return static_cast<int>(x);
   }
 
-  /// A density in kg/m^3 ("3.614e-13 kg/m^3", "3.614e-16 g/cm^3", or a plain number in kg/m^3),
-  /// checked against `range`. (quantity.hpp has no density dimension: the unit is checked as
-  /// a mass per volume, `m^3 <unit>` being a mass.)
-  static double read_density(const yaml_value& v, const rules::value_range& range) {
-    const std::string expected = std::string(range.expected);
+  /// A density in kg/m^3 ("3.614e-13 kg/m^3", "3.614e-16 g/cm^3", or a plain number in kg/m^3).
+  /// (quantity.hpp has no density dimension: the unit is checked as a mass per volume,
+  /// `m^3 <unit>` being a mass.)
+  static double read_density(const yaml_value& v) {
+    const std::string expected(density_expected);
     const std::string text = v.as_text(expected);
     // The number ends at the first letter that is not an exponent's 'e' ("1e-13kg/m^3").
     std::size_t n = 0;
@@ -189,7 +202,6 @@ class case_reader {
     } catch (const invalid_input&) {
       v.fail("value '" + text + "' is not a density", expected);
     }
-    if (!range.contains(value)) v.fail("value '" + text + "' is out of range", expected);
     return value;
   }
 
@@ -198,18 +210,18 @@ class case_reader {
     return map ? map->find(name) : std::nullopt;
   }
 
-  /// An optional quantity `<section>.<name>`: its value, or `fallback` (recorded as a default).
+  /// An optional quantity `<section>.<name>`: its value, or `fallback`, recorded as a default in
+  /// `unit` (a number with `label` after it, e.g. "150 sfu", when given).
   double optional_quantity(const std::optional<yaml_map>& map, const std::string& section, std::string_view name,
-                           dimension dim, std::string_view unit, const rules::value_range& range, double fallback) {
-    if (auto v = entry(map, name)) return v->as_quantity(dim, unit, range);
-    note_default(section + "." + std::string(name), rules::shown(fallback, range));
+                           dimension dim, std::string_view unit, double fallback, std::string_view label = {}) {
+    if (auto v = entry(map, name)) return v->as_quantity(dim, unit);
+    note_default(section + "." + std::string(name),
+                 label.empty() ? quantity_text(fallback, dim, unit) : number_text(fallback) + " " + std::string(label));
     return fallback;
   }
 
-  double required_quantity(const yaml_map& map, std::string_view name, dimension dim, std::string_view unit,
-                           const rules::value_range& range) {
-    return map.require(name, std::string(describe(dim)) + ", e.g. " + std::string(example(dim)))
-        .as_quantity(dim, unit, range);
+  double required_quantity(const yaml_map& map, std::string_view name, dimension dim, std::string_view unit) {
+    return map.require(name, std::string(describe(dim)) + ", e.g. " + std::string(example(dim))).as_quantity(dim, unit);
   }
 
   void read_epoch(const yaml_value& v) {
@@ -247,7 +259,7 @@ class case_reader {
       case orbit_settings::form::cartesian: read_cartesian(*form); break;
       case orbit_settings::form::tle: read_tle(*form); break;
     }
-    o.gm = optional_quantity(orbit, "orbit", "gm", dimension::gravitational_parameter, gm_unit, rules::gm,
+    o.gm = optional_quantity(orbit, "orbit", "gm", dimension::gravitational_parameter, gm_unit,
                              orbit_settings{}.gm);
   }
 
@@ -257,13 +269,13 @@ class case_reader {
     const yaml_map m = v.as_map({"semi_major_axis", "eccentricity", "inclination", "raan", "argument_of_periapsis",
                                  "true_anomaly", "mean_anomaly"},
                                 "a map of Keplerian elements (semi_major_axis, eccentricity, inclination, ...)");
-    o.semi_major_axis = required_quantity(m, "semi_major_axis", dimension::length, length_unit, rules::any_length);
-    o.eccentricity = m.require("eccentricity", rules::eccentricity.expected)
-                         .as_quantity(dimension::dimensionless, "", rules::eccentricity);
-    o.inclination = required_quantity(m, "inclination", dimension::angle, angle_unit, rules::inclination);
-    o.raan = optional_quantity(m, v.key(), "raan", dimension::angle, angle_unit, rules::any_angle, 0.0);
+    o.semi_major_axis = required_quantity(m, "semi_major_axis", dimension::length, length_unit);
+    o.eccentricity = m.require("eccentricity", "a number >= 0")
+                         .as_quantity(dimension::dimensionless, "");
+    o.inclination = required_quantity(m, "inclination", dimension::angle, angle_unit);
+    o.raan = optional_quantity(m, v.key(), "raan", dimension::angle, angle_unit, 0.0);
     o.argument_of_periapsis =
-        optional_quantity(m, v.key(), "argument_of_periapsis", dimension::angle, angle_unit, rules::any_angle, 0.0);
+        optional_quantity(m, v.key(), "argument_of_periapsis", dimension::angle, angle_unit, 0.0);
     const auto nu = m.find("true_anomaly");
     const auto mean = m.find("mean_anomaly");
     if (nu && mean) {
@@ -271,8 +283,8 @@ class case_reader {
                  "either true_anomaly or mean_anomaly");
     }
     o.anomaly_is_mean = mean.has_value();
-    o.anomaly = mean ? mean->as_quantity(dimension::angle, angle_unit, rules::any_angle)
-                     : optional_quantity(m, v.key(), "true_anomaly", dimension::angle, angle_unit, rules::any_angle, 0.0);
+    o.anomaly = mean ? mean->as_quantity(dimension::angle, angle_unit)
+                     : optional_quantity(m, v.key(), "true_anomaly", dimension::angle, angle_unit, 0.0);
   }
 
   void read_circular(const yaml_value& v) {
@@ -280,11 +292,11 @@ class case_reader {
     o.kind = orbit_settings::form::circular;
     const yaml_map m = v.as_map({"altitude", "inclination", "raan", "argument_of_latitude"},
                                 "a map with altitude and inclination (and optionally raan, argument_of_latitude)");
-    o.altitude = required_quantity(m, "altitude", dimension::length, length_unit, rules::altitude);
-    o.inclination = required_quantity(m, "inclination", dimension::angle, angle_unit, rules::inclination);
-    o.raan = optional_quantity(m, v.key(), "raan", dimension::angle, angle_unit, rules::any_angle, 0.0);
+    o.altitude = required_quantity(m, "altitude", dimension::length, length_unit);
+    o.inclination = required_quantity(m, "inclination", dimension::angle, angle_unit);
+    o.raan = optional_quantity(m, v.key(), "raan", dimension::angle, angle_unit, 0.0);
     o.argument_of_latitude =
-        optional_quantity(m, v.key(), "argument_of_latitude", dimension::angle, angle_unit, rules::any_angle, 0.0);
+        optional_quantity(m, v.key(), "argument_of_latitude", dimension::angle, angle_unit, 0.0);
   }
 
   void read_cartesian(const yaml_value& v) {
@@ -293,16 +305,12 @@ class case_reader {
     const yaml_map m = v.as_map({"position", "velocity", "frame"}, "a map with position, velocity (and optionally frame)");
     const std::string vec_expected = "a list of 3 values";
     o.position = m.require("position", vec_expected + ", e.g. [6878.137 km, 0 km, 0 km]")
-                     .as_vec3(dimension::length, length_unit, rules::any_length);
+                     .as_vec3(dimension::length, length_unit);
     o.velocity = m.require("velocity", vec_expected + ", e.g. [0 km/s, 7.6 km/s, 0 km/s]")
-                     .as_vec3(dimension::velocity, velocity_unit, rules::any_velocity);
+                     .as_vec3(dimension::velocity, velocity_unit);
     if (auto f = m.find("frame")) {
       const auto supported = rules::frame_names(rules::initial_state_frames);
-      o.frame = read_frame(*f, to_vector(supported));
-      const auto& frames = rules::initial_state_frames;
-      if (std::find(frames.begin(), frames.end(), o.frame) == frames.end()) {
-        f->fail("value '" + f->written() + "' is not supported for an initial state yet", rules::one_of(supported));
-      }
+      o.frame = read_frame(*f, to_vector(supported));  // validate() checks that it is supported
     } else {
       note_default(m.self().child_key("frame"), std::string(to_string(orbit_settings{}.frame)));
     }
@@ -404,14 +412,6 @@ class case_reader {
     }
   }
 
-  /// A name of `table` (with a "did you mean" for anything else).
-  template <class Enum, std::size_t N, std::size_t A>
-  static Enum read_choice(const yaml_value& v, const name_table<Enum, N, A>& table) {
-    const std::string text = v.as_text(table.one_of());
-    if (const auto value = table.find(text)) return *value;
-    v.fail(table.unknown(text), table.one_of());
-  }
-
   /// A name from `names` (with a "did you mean" for anything else).
   std::string read_name(const yaml_value& v, const std::vector<std::string_view>& names, std::string_view what) {
     const std::string expected = "one of " + io_detail::join_names(names);
@@ -443,9 +443,9 @@ class case_reader {
     } else {
       note_default("propagation.propagator", std::string(to_string(defaults.propagator)));
     }
-    p.duration = optional_quantity(m, "propagation", "duration", dimension::time, time_unit, rules::duration,
+    p.duration = optional_quantity(m, "propagation", "duration", dimension::time, time_unit,
                                    defaults.duration);
-    p.step = optional_quantity(m, "propagation", "step", dimension::time, time_unit, rules::step, defaults.step);
+    p.step = optional_quantity(m, "propagation", "step", dimension::time, time_unit, defaults.step);
 
     // Options of the numerical propagator: an error with any other, defaults recorded only for it.
     const auto equations = entry(m, "equations");
@@ -461,8 +461,7 @@ class case_reader {
     } else {
       note_default("propagation.equations", std::string(to_string(defaults.equations)));
     }
-    p.position_tolerance = optional_quantity(m, "propagation", "position_tolerance", dimension::length, tolerance_unit,
-                                             rules::position_tolerance, defaults.position_tolerance);
+    p.position_tolerance = optional_quantity(m, "propagation", "position_tolerance", dimension::length, tolerance_unit, defaults.position_tolerance);
     m_notes = true;
 
     // Options of the sgp4 propagator: an error with any other, defaults recorded only for it.
@@ -515,19 +514,17 @@ class case_reader {
     }
     const std::string key = "spacecraft";
     read_spacecraft_model(m, v);
-    sc.mass = optional_quantity(m, key, "mass", dimension::mass, mass_unit, rules::mass, defaults.mass);
+    sc.mass = optional_quantity(m, key, "mass", dimension::mass, mass_unit, defaults.mass);
     if (!m_out.spacecraft_model.components.empty()) check_component_mass(m, sc);
     // The cannonball properties are the numerical propagator's only: their defaults are noted for it.
     const bool notes = m_notes;
     m_notes = notes && m_out.propagation.propagator == propagator_kind::numerical;
-    sc.drag_area = optional_quantity(m, key, "drag_area", dimension::area, area_unit, rules::area, defaults.drag_area);
+    sc.drag_area = optional_quantity(m, key, "drag_area", dimension::area, area_unit, defaults.drag_area);
     m_notes = notes;
-    sc.drag_coefficient = optional_quantity(m, key, "drag_coefficient", dimension::dimensionless, "",
-                                            rules::drag_coefficient, defaults.drag_coefficient);
+    sc.drag_coefficient = optional_quantity(m, key, "drag_coefficient", dimension::dimensionless, "", defaults.drag_coefficient);
     m_notes = notes && m_out.propagation.propagator == propagator_kind::numerical;
-    sc.srp_area = optional_quantity(m, key, "srp_area", dimension::area, area_unit, rules::area, defaults.srp_area);
-    sc.reflectivity_coefficient = optional_quantity(m, key, "reflectivity_coefficient", dimension::dimensionless, "",
-                                                    rules::reflectivity_coefficient, defaults.reflectivity_coefficient);
+    sc.srp_area = optional_quantity(m, key, "srp_area", dimension::area, area_unit, defaults.srp_area);
+    sc.reflectivity_coefficient = optional_quantity(m, key, "reflectivity_coefficient", dimension::dimensionless, "", defaults.reflectivity_coefficient);
     m_notes = notes;
   }
 
@@ -564,7 +561,7 @@ class case_reader {
     }
     if (auto given = entry(m, "mass")) {
       if (std::abs(sc.mass - total) > 1e-3 * total) {
-        given->fail("value '" + given->written() + "' differs from the components' total " + rules::number_text(total) +
+        given->fail("value '" + given->written() + "' differs from the components' total " + number_text(total) +
                         " kg",
                     "the sum of spacecraft.components[*].mass within 0.1 % (or no mass)");
       }
@@ -575,33 +572,21 @@ class case_reader {
       m_out.defaults_applied.pop_back();
     }
     sc.mass = total;
-    note_default("spacecraft.mass", rules::number_text(total) + " kg (the sum of the components)");
-  }
-
-  /// A list of 3 plain numbers or quantities of `dim` (a direction or a position).
-  static vec3 read_vector(const yaml_value& v, dimension dim, std::string_view unit, const rules::value_range& range) {
-    return v.as_vec3(dim, unit, range);
+    note_default("spacecraft.mass", number_text(total) + " kg (the sum of the components)");
   }
 
   /// The surface keys of `m` (absorptivity, specular_reflectivity, diffuse_reflectivity and,
-  /// when `with_cd`, drag_coefficient) over `s`; the optical sum must be 1.
+  /// when `with_cd`, drag_coefficient) over `s` (validate() checks the fractions and their sum).
   surface_properties read_surface(const yaml_map& m, surface_properties s, bool with_cd) {
     if (with_cd) {
       if (auto cd = m.find("drag_coefficient")) {
-        s.drag_coefficient = cd->as_quantity(dimension::dimensionless, "", rules::drag_coefficient);
+        s.drag_coefficient = cd->as_quantity(dimension::dimensionless, "");
       }
     }
     for (auto [name, field] : {std::pair{"absorptivity", &surface_properties::absorptivity},
                                std::pair{"specular_reflectivity", &surface_properties::specular_reflectivity},
                                std::pair{"diffuse_reflectivity", &surface_properties::diffuse_reflectivity}}) {
-      if (auto f = m.find(name)) s.*field = f->as_quantity(dimension::dimensionless, "", rules::fraction);
-    }
-    const double sum = s.absorptivity + s.specular_reflectivity + s.diffuse_reflectivity;
-    if (std::abs(sum - 1.0) > surface_properties::optical_sum_tolerance) {
-      m.self().fail("absorptivity " + rules::number_text(s.absorptivity) + " + specular_reflectivity " +
-                        rules::number_text(s.specular_reflectivity) + " + diffuse_reflectivity " +
-                        rules::number_text(s.diffuse_reflectivity) + " = " + rules::number_text(sum),
-                    "optical fractions that sum to 1 (defaults: absorptivity 1, the others 0)");
+      if (auto f = m.find(name)) s.*field = f->as_quantity(dimension::dimensionless, "");
     }
     return s;
   }
@@ -611,7 +596,7 @@ class case_reader {
     spacecraft_model_settings& model = m_out.spacecraft_model;
     model.where = v ? v->location() : input_location{m_out.file, 0, 0, "spacecraft"};
     const double cd = [&] {
-      if (auto c = entry(m, "drag_coefficient")) return c->as_quantity(dimension::dimensionless, "", rules::drag_coefficient);
+      if (auto c = entry(m, "drag_coefficient")) return c->as_quantity(dimension::dimensionless, "");
       return spacecraft_settings{}.drag_coefficient;
     }();
     if (auto body = entry(m, "body")) {
@@ -619,8 +604,8 @@ class case_reader {
                                                           "box's minimum corner in body axes, default the origin)");
       model.has_body = true;
       model.body_size = b.require("box", "a list of 3 lengths > 0, e.g. [46.8 cm, 46.8 cm, 68.0 cm]")
-                            .as_vec3(dimension::length, "m", rules::body_size);
-      if (auto c = b.find("corner")) model.body_corner = c->as_vec3(dimension::length, "m", rules::body_position);
+                            .as_vec3(dimension::length, "m");
+      if (auto c = b.find("corner")) model.body_corner = c->as_vec3(dimension::length, "m");
     }
     surface_properties surface;
     surface.drag_coefficient = cd;
@@ -639,13 +624,13 @@ class case_reader {
                                         "specular_reflectivity", "diffuse_reflectivity"},
                                        "a panel {area, normal, centre} (and optionally drag_coefficient and optical "
                                        "fractions; the others come from spacecraft.surface)");
-        const double area = p.require("area", "an area >= 0, e.g. 0.25 m^2").as_quantity(dimension::area, area_unit, rules::area);
+        const double area = p.require("area", "an area >= 0, e.g. 0.25 m^2").as_quantity(dimension::area, area_unit);
         const yaml_value n = p.require("normal", "the outward normal, a list of 3 numbers, e.g. [1, 0, 0]");
-        const vec3 normal = read_vector(n, dimension::dimensionless, "", rules::direction_component);
+        const vec3 normal = n.as_vec3(dimension::dimensionless, "");
         if (!(normal.norm() > 0.0)) n.fail("value '" + n.written() + "' is a zero vector", "a non-zero outward normal");
         const vec3 centre = p.require("centre", "a position, a list of 3 lengths, e.g. [23.4 cm, 0 cm, 34 cm]")
-                                .as_vec3(dimension::length, "m", rules::body_position);
-        model.panels.push_back(make_panel(area, normal, centre, read_surface(p, surface, true)));
+                                .as_vec3(dimension::length, "m");
+        model.panels.push_back(panel_as_read(area, normal, centre, read_surface(p, surface, true)));
       }
     }
     if (auto components = entry(m, "components")) {
@@ -655,7 +640,7 @@ class case_reader {
     }
     if (auto inside = entry(m, "components_inside_body")) model.components_inside_body = inside->as_bool();
     if (auto dipole = entry(m, "residual_dipole")) {
-      model.residual_dipole = dipole->as_vec3(dimension::dipole, "A m^2", rules::any_dipole);
+      model.residual_dipole = dipole->as_vec3(dimension::dipole, "A m^2");
     } else if (m_torques) {
       note_default("spacecraft.residual_dipole", "[0, 0, 0] A m^2");
     }
@@ -675,12 +660,25 @@ class case_reader {
     }
   }
 
-  static std::string vec_cm(const vec3& v) {
-    return rules::number_text(v.x() * 100.0) + ", " + rules::number_text(v.y() * 100.0) + ", " +
-           rules::number_text(v.z() * 100.0);
+  /// A panel as read: make_panel's unit normal, the values as given (validate() checks them at
+  /// their positions; make_panel would check them here, without).
+  static panel panel_as_read(double area, const vec3& normal, const vec3& centre, const surface_properties& surface) {
+    panel p = make_panel(0.0, normal, centre, surface_properties{});
+    p.area = area;
+    p.drag_coefficient = surface.drag_coefficient;
+    p.absorptivity = surface.absorptivity;
+    p.specular_reflectivity = surface.specular_reflectivity;
+    p.diffuse_reflectivity = surface.diffuse_reflectivity;
+    return p;
   }
 
-  /// One spacecraft.components entry.
+  static std::string vec_cm(const vec3& v) {
+    return number_text(v.x() * 100.0) + ", " + number_text(v.y() * 100.0) + ", " +
+           number_text(v.z() * 100.0);
+  }
+
+  /// One spacecraft.components entry, its values as given: the component factories
+  /// (mass_component.hpp) give the shape and frame, validate() checks the values at their positions.
   mass_component read_component(const yaml_value& item) {
     const std::string expected = "a component {name, kind: solid_box | box_shell | point_mass | cylinder_shell, mass, "
                                  "and box + centre (or corner), or radius + length + axis + centre}";
@@ -688,7 +686,7 @@ class case_reader {
     const std::string name = c.require("name", "a component name, e.g. reaction wheel").as_nonempty_text("a component name");
     const component_shape shape = read_choice(c.require("kind", component_shape_names.one_of()), component_shape_names);
     const std::string kind(to_string(shape));
-    const double mass = c.require("mass", "a mass >= 0, e.g. 5.9 kg").as_quantity(dimension::mass, mass_unit, rules::component_mass);
+    const double mass = c.require("mass", "a mass >= 0, e.g. 5.9 kg").as_quantity(dimension::mass, mass_unit);
     const auto centre = c.find("centre");
     const auto corner = c.find("corner");
     if (centre && corner) {
@@ -712,26 +710,36 @@ class case_reader {
     const std::string_view position_key = corner ? "corner" : "centre";
     if (shape == component_shape::point_mass) {
       allow_only({"name", "kind", "mass", "centre"});
-      return point_mass(name, mass, c.require("centre", "a position [x, y, z]").as_vec3(dimension::length, "m", rules::body_position));
+      mass_component k = point_mass(name, 0.0, c.require("centre", "a position [x, y, z]").as_vec3(dimension::length, "m"));
+      k.mass = mass;
+      return k;
     }
     if (shape == component_shape::cylinder_shell) {
       allow_only({"name", "kind", "mass", "radius", "length", "axis", "centre"});
-      const double radius = c.require("radius", "a length >= 0, e.g. 5 cm").as_quantity(dimension::length, "m", rules::component_size);
-      const double length = c.require("length", "a length >= 0, e.g. 20 cm").as_quantity(dimension::length, "m", rules::component_size);
+      const double radius = c.require("radius", "a length >= 0, e.g. 5 cm").as_quantity(dimension::length, "m");
+      const double length = c.require("length", "a length >= 0, e.g. 20 cm").as_quantity(dimension::length, "m");
       const yaml_value a = c.require("axis", "the cylinder axis, a list of 3 numbers, e.g. [0, 0, 1]");
-      const vec3 axis = read_vector(a, dimension::dimensionless, "", rules::direction_component);
+      const vec3 axis = a.as_vec3(dimension::dimensionless, "");
       if (!(axis.norm() > 0.0)) a.fail("value '" + a.written() + "' is a zero vector", "a non-zero axis");
-      return cylinder_shell(name, mass, radius, length,
-                            c.require("centre", "a position [x, y, z]").as_vec3(dimension::length, "m", rules::body_position), axis);
+      // The cylinder's frame from its axis; the values as given.
+      mass_component k = cylinder_shell(name, 0.0, 0.0, 0.0,
+                                        c.require("centre", "a position [x, y, z]").as_vec3(dimension::length, "m"), axis);
+      k.mass = mass;
+      k.radius = radius;
+      k.length = length;
+      return k;
     }
     allow_only({"name", "kind", "mass", "box", position_key});
     const vec3 size = c.require("box", "a list of 3 lengths >= 0, e.g. [20 cm, 12 cm, 20 cm]")
-                          .as_vec3(dimension::length, "m", rules::component_size);
+                          .as_vec3(dimension::length, "m");
     const vec3 where = c.require(position_key, "a position [x, y, z] (centre, or corner: the minimum corner)")
-                           .as_vec3(dimension::length, "m", rules::body_position);
+                           .as_vec3(dimension::length, "m");
     const vec3 box_centre = corner ? vec3(where + 0.5 * size) : where;
-    return shape == component_shape::solid_box ? solid_box(name, mass, size, box_centre)
-                                               : box_shell(name, mass, size, box_centre);
+    mass_component k = solid_box(name, 0.0, vec3::Zero(), box_centre);
+    k.shape = shape;
+    k.mass = mass;
+    k.size = size;
+    return k;
   }
 
   void read_forces(const std::optional<yaml_value>& v) {
@@ -798,30 +806,20 @@ class case_reader {
     const auto degree = entry(m, "degree");
     const auto order = entry(m, "order");
     if (!rule.has_degree) {
-      for (const auto& given : {degree, order}) {
-        if (given) {
-          const std::string name(to_string(g.model));
-          given->fail("value '" + given->written() + "' is given for model " + name,
-                      "no degree or order for " + name + " (GM only)");
-        }
-      }
+      // GM only: no degree or order (validate() reports them when the case gives them).
       g.degree = 0;
       g.order = 0;
       return;
     }
     if (degree) {
-      g.degree = read_integer(*degree, rule.min_degree, rule.max_degree, rules::degree_expected(rule));
+      g.degree = read_integer(*degree, rules::degree_expected(rule));
     } else {
       g.degree = defaults.degree;
       note_default(key + ".degree", std::to_string(g.degree));
     }
     if (order) {
       const std::string expected = rules::order_expected(rule, g.degree);
-      g.order = read_integer(*order, 0, rule.zonal_only ? 0 : std::numeric_limits<int>::max(), expected);
-      if (g.order > g.degree) {
-        order->fail("value '" + order->written() + "' is greater than the degree (" + std::to_string(g.degree) + ")",
-                    expected);
-      }
+      g.order = read_integer(*order, expected);
     } else {
       g.order = defaults.order;
       note_default(key + ".order", std::to_string(g.order));
@@ -906,17 +904,16 @@ class case_reader {
                                                : "{jb2008: default} (data/space_weather/SOLFSMY.TXT and DTCFILE.TXT)");
     }
     if (d.model == atmosphere_kind::harris_priester) {
-      d.harris_priester_exponent = optional_quantity(m, key, "harris_priester_exponent", dimension::dimensionless, "",
-                                                     rules::cosine_exponent, defaults.harris_priester_exponent);
+      d.harris_priester_exponent = optional_quantity(m, key, "harris_priester_exponent", dimension::dimensionless, "", defaults.harris_priester_exponent);
       return;
     }
     if (d.model != atmosphere_kind::simple_exponential) return;
     const std::string needed = " for atmosphere simple_exponential, e.g. ";
-    d.rho0 = read_density(m->require("rho0", "a density > 0" + needed + "3.614e-13 kg/m^3"), rules::density);
+    d.rho0 = read_density(m->require("rho0", "a density > 0" + needed + "3.614e-13 kg/m^3"));
     d.h0 = m->require("h0", "a height >= 0" + needed + "700 km")
-               .as_quantity(dimension::length, length_unit, rules::reference_height);
+               .as_quantity(dimension::length, length_unit);
     d.scale_height = m->require("scale_height", "a length > 0" + needed + "88.667 km")
-                         .as_quantity(dimension::length, length_unit, rules::scale_height);
+                         .as_quantity(dimension::length, length_unit);
   }
 
   /// A path as written, relative to the case file's folder unless absolute.
@@ -990,7 +987,7 @@ class case_reader {
           ap->fail("value '" + ap->written() + "' is given without the fallback to predictions",
                    "predicted_ap only with fallback_to_predictions: true");
         }
-        w.predicted_ap = ap->as_quantity(dimension::dimensionless, "", rules::geomagnetic_index);
+        w.predicted_ap = ap->as_quantity(dimension::dimensionless, "");
       }
       return;
     }
@@ -999,9 +996,9 @@ class case_reader {
       const yaml_map c = form->as_map({"f107", "f107a", "ap"}, "a map {f107: 150, f107a: 150, ap: 15}");
       const space_weather_settings defaults;
       const std::optional<yaml_map> cm = c;
-      w.f107 = optional_quantity(cm, form->key(), "f107", dimension::dimensionless, "", rules::solar_flux, defaults.f107);
-      w.f107a = optional_quantity(cm, form->key(), "f107a", dimension::dimensionless, "", rules::solar_flux, defaults.f107a);
-      w.ap = optional_quantity(cm, form->key(), "ap", dimension::dimensionless, "", rules::geomagnetic_index, defaults.ap);
+      w.f107 = optional_quantity(cm, form->key(), "f107", dimension::dimensionless, "", defaults.f107, "sfu");
+      w.f107a = optional_quantity(cm, form->key(), "f107a", dimension::dimensionless, "", defaults.f107a, "sfu");
+      w.ap = optional_quantity(cm, form->key(), "ap", dimension::dimensionless, "", defaults.ap);
       return;
     }
     w.kind = source::monthly_table;
@@ -1029,10 +1026,10 @@ class case_reader {
                  "12 monthly mean F10.7 values [sfu], January first");
       }
       std::array<double, 12> f107{};
-      for (std::size_t k = 0; k < 12; ++k) f107[k] = values[k].as_quantity(dimension::dimensionless, "", rules::solar_flux);
+      for (std::size_t k = 0; k < 12; ++k) f107[k] = values[k].as_quantity(dimension::dimensionless, "");
       w.monthly_f107[year] = f107;
     }
-    w.ap = optional_quantity(m, key, "ap", dimension::dimensionless, "", rules::geomagnetic_index,
+    w.ap = optional_quantity(m, key, "ap", dimension::dimensionless, "",
                              space_weather_settings{}.ap);
   }
 
@@ -1108,10 +1105,10 @@ class case_reader {
                            index{"y10", "y10b", "Y10.7 (X-ray and Lyman-alpha)", &jb2008_indices::y10,
                                  &jb2008_indices::y10b}}) {
       x.*i.value = c.require(i.daily, std::string(i.what) + " [sfu] in (0, 1000], e.g. 150")
-                       .as_quantity(dimension::dimensionless, "", rules::solar_flux);
-      x.*i.centred = optional_quantity(cm, key, i.mean, dimension::dimensionless, "", rules::solar_flux, x.*i.value);
+                       .as_quantity(dimension::dimensionless, "");
+      x.*i.centred = optional_quantity(cm, key, i.mean, dimension::dimensionless, "", x.*i.value, "sfu");
     }
-    x.dstdtc = optional_quantity(cm, key, "dstdtc", dimension::dimensionless, "", rules::jb2008_temperature_change, 0.0);
+    x.dstdtc = optional_quantity(cm, key, "dstdtc", dimension::dimensionless, "", 0.0, "K");
     return x;
   }
 
@@ -1149,13 +1146,14 @@ class case_reader {
                          "either solar_pressure [N/m^2] or solar_irradiance [W/m^2] (the pressure is the irradiance / c)");
       }
       r.solar_pressure =
-          irradiance->as_quantity(dimension::irradiance, "W/m^2", rules::solar_irradiance) / constants::speed_of_light;
+          irradiance->as_quantity(dimension::irradiance, "W/m^2") / constants::speed_of_light;
     } else if (pressure) {
-      r.solar_pressure = pressure->as_quantity(dimension::pressure, "N/m^2", rules::solar_pressure);
+      r.solar_pressure = pressure->as_quantity(dimension::pressure, "N/m^2");
     } else {
-      note_default(key + ".solar_pressure", rules::shown(defaults.solar_pressure, rules::solar_pressure) + " (1361 W/m^2 / c)");
+      note_default(key + ".solar_pressure",
+                   quantity_text(defaults.solar_pressure, dimension::pressure, "N/m^2") + " (1361 W/m^2 / c)");
     }
-    r.earth_radius = optional_quantity(m, key, "earth_radius", dimension::length, length_unit, rules::shadow_earth_radius,
+    r.earth_radius = optional_quantity(m, key, "earth_radius", dimension::length, length_unit,
                                        defaults.earth_radius);
   }
 
@@ -1247,9 +1245,9 @@ class case_reader {
 
   /// A list of quantities of one dimension (each as in as_quantity).
   static std::vector<double> read_quantities(const yaml_value& v, dimension dim, std::string_view unit,
-                                             const rules::value_range& range, std::string_view expected) {
+                                             std::string_view expected) {
     std::vector<double> out;
-    for (const yaml_value& item : v.as_list(expected)) out.push_back(item.as_quantity(dim, unit, range));
+    for (const yaml_value& item : v.as_list(expected)) out.push_back(item.as_quantity(dim, unit));
     if (out.empty()) v.fail("value '" + v.written() + "' is empty", expected);
     return out;
   }
@@ -1293,7 +1291,7 @@ class case_reader {
     } else {
       note_default(key + ".years", "the case epoch and propagation duration");
     }
-    s.step = optional_quantity(m, key, "step", dimension::time, time_unit, rules::step, s.step);
+    s.step = optional_quantity(m, key, "step", dimension::time, time_unit, s.step);
     if (auto surface = entry(m, "surface")) {
       s.surface = read_choice(*surface, surface_facing_names);
     } else {
@@ -1303,7 +1301,7 @@ class case_reader {
       if (s.surface == surface_facing::ram) {
         normal->fail("value '" + normal->written() + "' is given for surface ram", "normal only with surface: rsw, lvlh, lvlh_ccsds or vnc");
       }
-      s.normal = normal->as_vec3(dimension::dimensionless, "", rules::direction_component);
+      s.normal = normal->as_vec3(dimension::dimensionless, "");
       if (!(s.normal.norm() > 0.0)) normal->fail("value '" + normal->written() + "' is a zero vector", "a non-zero direction, e.g. [0, 1, 0]");
     } else if (s.surface != surface_facing::ram) {
       note_default(key + ".normal", "[0, 1, 0]");
@@ -1312,7 +1310,7 @@ class case_reader {
     if (auto reference = entry(m, "reference")) {
       const yaml_map r = reference->as_map({"depths", "source"}, "a map with depths (one per year) and source");
       s.reference_depths = read_quantities(r.require("depths", "a list of erosion depths, one per year, e.g. [3.79e-3 cm]"),
-                                           dimension::length, length_unit, rules::erosion_depth,
+                                           dimension::length, length_unit,
                                            "a list of erosion depths, one per year, e.g. [3.79e-3 cm]");
       if (auto source = r.find("source")) s.reference_source = source->as_text("a free text naming the source");
       if (s.first_year != 0 && static_cast<int>(s.reference_depths.size()) != s.last_year - s.first_year + 1) {
@@ -1329,12 +1327,12 @@ class case_reader {
     std::optional<yaml_map> m;
     if (v && !v->is_null()) m = v->as_map({"masses", "density"}, "a map of parameters (masses, density) or nothing");
     if (auto masses = entry(m, "masses")) {
-      s.masses = read_quantities(*masses, dimension::mass, "g", rules::meteoroid_mass, "a list of masses, e.g. [1e-6 g, 1e-3 g]");
+      s.masses = read_quantities(*masses, dimension::mass, "g", "a list of masses, e.g. [1e-6 g, 1e-3 g]");
     } else {
       note_default(key + ".masses", "1e-18 g to 1 g, one per decade");
     }
     if (auto density = entry(m, "density")) {
-      s.density = read_density(*density, rules::density);
+      s.density = read_density(*density);
     } else {
       note_default(key + ".density", "2.5 g/cm^3");
     }
@@ -1350,24 +1348,24 @@ class case_reader {
                     "a map of parameters (diameters, year, solar_flux, clamp_low_inclination, density) or nothing");
     }
     if (auto diameters = entry(m, "diameters")) {
-      s.diameters = read_quantities(*diameters, dimension::length, "cm", rules::debris_diameter,
+      s.diameters = read_quantities(*diameters, dimension::length, "cm",
                                     "a list of diameters, e.g. [0.001 cm, 0.1 cm, 10 cm]");
     } else {
       note_default(key + ".diameters", "1e-3 cm to 100 cm, one per decade");
     }
     if (auto year = entry(m, "year")) {
-      s.year = read_integer(*year, 1988, 2100, "a year in [1988, 2100] (NASA-91 growth laws start in 1988)");
+      s.year = read_integer(*year, "a year in [1988, 2100] (NASA-91 growth laws start in 1988)");
     } else {
       note_default(key + ".year", "the case epoch's year");
     }
     if (auto flux = entry(m, "solar_flux")) {
-      s.solar_flux = flux->as_quantity(dimension::dimensionless, "", rules::solar_flux);
+      s.solar_flux = flux->as_quantity(dimension::dimensionless, "");
     } else {
       note_default(key + ".solar_flux", "the mean F10.7 of year - 1 from environment.space_weather");
     }
     s.clamp_low_inclination = optional_bool(m, key, "clamp_low_inclination", s.clamp_low_inclination);
     if (auto density = entry(m, "density")) {
-      s.density = read_density(*density, rules::density);
+      s.density = read_density(*density);
     } else {
       note_default(key + ".density", "2.7 g/cm^3");
     }
@@ -1383,10 +1381,10 @@ class case_reader {
       m = v->as_map({"impact_strength", "area", "mission_duration", "wall_thickness", "particles"},
                     "a map of parameters (impact_strength, area, mission_duration, wall_thickness, particles) or nothing");
     }
-    s.impact_strength = optional_quantity(m, key, "impact_strength", dimension::torque, "J", rules::impact_strength, s.impact_strength);
-    s.area = optional_quantity(m, key, "area", dimension::area, area_unit, rules::exposed_area, s.area);
-    s.mission_duration = optional_quantity(m, key, "mission_duration", dimension::time, time_unit, rules::duration, s.mission_duration);
-    s.wall_thickness = optional_quantity(m, key, "wall_thickness", dimension::length, "mm", rules::wall_thickness, s.wall_thickness);
+    s.impact_strength = optional_quantity(m, key, "impact_strength", dimension::torque, "J", s.impact_strength);
+    s.area = optional_quantity(m, key, "area", dimension::area, area_unit, s.area);
+    s.mission_duration = optional_quantity(m, key, "mission_duration", dimension::time, time_unit, s.mission_duration);
+    s.wall_thickness = optional_quantity(m, key, "wall_thickness", dimension::length, "mm", s.wall_thickness);
     const auto particles = entry(m, "particles");
     if (!particles) {
       note_default(key + ".particles", "none");
@@ -1405,14 +1403,14 @@ class case_reader {
                    "either mass, or diameter and density");
       }
       if (mass) {
-        x.mass = mass->as_quantity(dimension::mass, "g", rules::meteoroid_mass);
+        x.mass = mass->as_quantity(dimension::mass, "g");
       } else {
         x.diameter = p.require("diameter", "a diameter (with density) or a mass, e.g. diameter: 0.01 cm")
-                         .as_quantity(dimension::length, "cm", rules::debris_diameter);
-        x.density = read_density(p.require("density", "a density with the diameter, e.g. 2.7 g/cm^3"), rules::density);
+                         .as_quantity(dimension::length, "cm");
+        x.density = read_density(p.require("density", "a density with the diameter, e.g. 2.7 g/cm^3"));
       }
       if (auto speed = p.find("speed")) {
-        x.speed = speed->as_quantity(dimension::velocity, velocity_unit, rules::impact_speed);
+        x.speed = speed->as_quantity(dimension::velocity, velocity_unit);
       } else {
         note_default(item.key() + ".speed", "10 km/s");
       }
@@ -1426,11 +1424,9 @@ class case_reader {
     std::optional<yaml_map> m;
     if (v && !v->is_null()) m = v->as_map({"frames", "geodetic", "elements"}, "a map of parameters (frames, geodetic, elements) or nothing");
     if (auto frames = entry(m, "frames")) {
-      const auto names = rules::frame_names(rules::all_frames);
+      const std::vector<std::string_view> names = frame_id_names.names();
       s.frames.clear();
-      for (const yaml_value& f : frames->as_list("a list of frames, e.g. [gcrf, itrf]")) {
-        s.frames.push_back(read_frame(f, to_vector(names)));
-      }
+      for (const yaml_value& f : frames->as_list("a list of frames, e.g. [gcrf, itrf]")) s.frames.push_back(read_frame(f, names));
     } else {
       std::vector<std::string> names;
       for (frame_id f : s.frames) names.emplace_back(to_string(f));
@@ -1472,9 +1468,9 @@ class case_reader {
                         "exactly one of altitude (-> inclination) and inclination (-> altitude)");
     }
     if (!altitude && !inclination) m.require("altitude", "an altitude (or an inclination), e.g. 800 km");
-    if (altitude) s.altitude = altitude->as_quantity(dimension::length, length_unit, rules::altitude);
-    if (inclination) s.inclination = inclination->as_quantity(dimension::angle, angle_unit, rules::design_sso_inclination);
-    s.eccentricity = optional_quantity(m, key, "eccentricity", dimension::dimensionless, "", rules::design_eccentricity, 0.0);
+    if (altitude) s.altitude = altitude->as_quantity(dimension::length, length_unit);
+    if (inclination) s.inclination = inclination->as_quantity(dimension::angle, angle_unit);
+    s.eccentricity = optional_quantity(m, key, "eccentricity", dimension::dimensionless, "", 0.0);
     if (auto l = m.find("ltan")) {
       const std::string text = l->as_text("a local time, e.g. '10:30'");
       try {
@@ -1483,7 +1479,7 @@ class case_reader {
         l->fail("value '" + text + "' is not a local time", std::string(rules::local_time.expected));
       }
     }
-    s.beta_days = optional_quantity(m, key, "beta_days", dimension::dimensionless, "", rules::beta_days, s.beta_days);
+    s.beta_days = optional_quantity(m, key, "beta_days", dimension::dimensionless, "", s.beta_days, "days");
     return s;
   }
 
@@ -1501,8 +1497,8 @@ class case_reader {
                  "both revolutions and days (one solution) or neither (a search over an altitude range)");
     }
     if (revolutions) {
-      s.revolutions = read_integer(*revolutions, 1, 10000, "an integer in [1, 10000]");
-      s.days = read_integer(*days, 1, 100, "an integer in [1, 100]");
+      s.revolutions = read_integer(*revolutions, "an integer in [1, 10000]");
+      s.days = read_integer(*days, "an integer in [1, 100]");
       for (std::string_view name : {"min_altitude", "max_altitude", "max_days"}) {
         if (auto given = m.find(name)) {
           given->fail("value '" + given->written() + "' is given with revolutions and days",
@@ -1510,14 +1506,10 @@ class case_reader {
         }
       }
     } else {
-      s.min_altitude = optional_quantity(m, key, "min_altitude", dimension::length, length_unit, rules::altitude, s.min_altitude);
-      s.max_altitude = optional_quantity(m, key, "max_altitude", dimension::length, length_unit, rules::altitude, s.max_altitude);
-      if (s.max_altitude < s.min_altitude) {
-        m.require("max_altitude", "").fail("value '" + m.require("max_altitude", "").written() + "' is below min_altitude",
-                                           "a length >= min_altitude (" + rules::shown(s.min_altitude, rules::altitude) + ")");
-      }
+      s.min_altitude = optional_quantity(m, key, "min_altitude", dimension::length, length_unit, s.min_altitude);
+      s.max_altitude = optional_quantity(m, key, "max_altitude", dimension::length, length_unit, s.max_altitude);
       if (auto d = m.find("max_days")) {
-        s.max_days = read_integer(*d, 1, 100, "an integer in [1, 100]");
+        s.max_days = read_integer(*d, "an integer in [1, 100]");
       } else {
         note_default(key + ".max_days", std::to_string(s.max_days));
       }
@@ -1528,11 +1520,11 @@ class case_reader {
         i->fail("value '" + i->written() + "' is given with sun_synchronous: true",
                 "no inclination (it is solved) or sun_synchronous: false");
       }
-      s.inclination = i->as_quantity(dimension::angle, angle_unit, rules::inclination);
+      s.inclination = i->as_quantity(dimension::angle, angle_unit);
     } else if (!s.sun_synchronous) {
       m.require("inclination", "an inclination when sun_synchronous is false, e.g. 51.6 deg");
     }
-    s.eccentricity = optional_quantity(m, key, "eccentricity", dimension::dimensionless, "", rules::design_eccentricity, 0.0);
+    s.eccentricity = optional_quantity(m, key, "eccentricity", dimension::dimensionless, "", 0.0);
     return s;
   }
 
@@ -1540,9 +1532,9 @@ class case_reader {
     design_frozen_settings s;
     const yaml_map m = design_map(v, key, {"altitude", "inclination"},
                                   "a map with altitude (and inclination; default sun-synchronous), e.g. {altitude: 800 km}");
-    s.altitude = required_quantity(m, "altitude", dimension::length, length_unit, rules::altitude);
+    s.altitude = required_quantity(m, "altitude", dimension::length, length_unit);
     if (auto i = m.find("inclination")) {
-      s.inclination = i->as_quantity(dimension::angle, angle_unit, rules::inclination);
+      s.inclination = i->as_quantity(dimension::angle, angle_unit);
     } else {
       note_default(key + ".inclination", "sun-synchronous");
     }
@@ -1556,20 +1548,14 @@ class case_reader {
                                   "{pattern: '56:24/3/1', altitude: 23222 km}");
     const yaml_value pattern = m.require("pattern", "a Walker pattern 'i:t/p/f', e.g. '56:24/3/1'");
     s.pattern = pattern.as_nonempty_text("a Walker pattern 'i:t/p/f', e.g. '56:24/3/1'");
-    if (auto i = m.find("inclination")) s.inclination = i->as_quantity(dimension::angle, angle_unit, rules::inclination);
-    s.altitude = required_quantity(m, "altitude", dimension::length, length_unit, rules::altitude);
+    if (auto i = m.find("inclination")) s.inclination = i->as_quantity(dimension::angle, angle_unit);
+    s.altitude = required_quantity(m, "altitude", dimension::length, length_unit);
     if (auto t = m.find("type")) {
       s.star = read_choice(*t, walker_type_names);
     } else {
       note_default(key + ".type", "delta");
     }
-    s.raan0 = optional_quantity(m, key, "raan0", dimension::angle, angle_unit, rules::any_angle, 0.0);
-    try {
-      validate_design(s, key);
-    } catch (const invalid_input& e) {
-      pattern.fail("value '" + s.pattern + "' is not a valid pattern (" + std::string(e.what()) + ")",
-                   "'i:t/p/f' with p dividing t and 0 <= f < p, e.g. '56:24/3/1'");
-    }
+    s.raan0 = optional_quantity(m, key, "raan0", dimension::angle, angle_unit, 0.0);
     return s;
   }
 
@@ -1581,7 +1567,7 @@ class case_reader {
       if (text == "worst") return vec3::Zero();
       v.fail("value '" + text + "' is not a direction", expected);
     }
-    const vec3 d = v.as_vec3(dimension::dimensionless, "", rules::direction_component);
+    const vec3 d = v.as_vec3(dimension::dimensionless, "");
     if (!(d.norm() > 0.0)) v.fail("value '" + v.written() + "' is a zero vector", expected);
     return d;
   }
@@ -1642,25 +1628,20 @@ class case_reader {
       }
     }
     // Default: the force model's (forces.srp.solar_pressure, itself constants::solar_pressure_1au by default).
-    s.solar_pressure = optional_quantity(m, key, "solar_pressure", dimension::pressure, "N/m^2", rules::solar_pressure,
+    s.solar_pressure = optional_quantity(m, key, "solar_pressure", dimension::pressure, "N/m^2",
                                          m_out.forces.srp.solar_pressure);
-    s.orbits = optional_quantity(m, key, "orbits", dimension::dimensionless, "", rules::orbit_count, s.orbits);
-    if (history && s.orbits < 1.0) {
-      entry(m, "orbits")->fail("value '" + entry(m, "orbits")->written() + "' is less than one orbit",
-                               "at least 1 orbit for mode time_history (the statistics are over whole orbits)");
-    }
-    s.step = optional_quantity(m, key, "step", dimension::time, time_unit, rules::history_step, s.step);
+    s.orbits = optional_quantity(m, key, "orbits", dimension::dimensionless, "", s.orbits);
+    s.step = optional_quantity(m, key, "step", dimension::time, time_unit, s.step);
     if (history) return s;
-    if (auto d = entry(m, "density")) s.density = read_density(*d, rules::worst_density);
+    if (auto d = entry(m, "density")) s.density = read_density(*d);
     else note_default(key + ".density", "0 (the highest density of the atmosphere on the orbit)");
     if (auto d = entry(m, "velocity_direction")) s.velocity_direction = read_direction(*d);
     else note_default(key + ".velocity_direction", "worst");
     if (auto d = entry(m, "sun_direction")) s.sun_direction = read_direction(*d);
     else note_default(key + ".sun_direction", "worst");
-    s.drag_area = optional_quantity(m, key, "drag_area", dimension::area, area_unit, rules::reference_area, s.drag_area);
-    s.srp_area = optional_quantity(m, key, "srp_area", dimension::area, area_unit, rules::reference_area, s.srp_area);
-    s.gravity_gradient_angle = optional_quantity(m, key, "gravity_gradient_angle", dimension::angle, angle_unit,
-                                                 rules::tilt_angle, s.gravity_gradient_angle);
+    s.drag_area = optional_quantity(m, key, "drag_area", dimension::area, area_unit, s.drag_area);
+    s.srp_area = optional_quantity(m, key, "srp_area", dimension::area, area_unit, s.srp_area);
+    s.gravity_gradient_angle = optional_quantity(m, key, "gravity_gradient_angle", dimension::angle, angle_unit, s.gravity_gradient_angle);
     if (auto arm = entry(m, "torque_arm")) {
       s.torque_arm = read_choice(*arm, torque_arm_convention_names);
     } else {
@@ -1672,7 +1653,7 @@ class case_reader {
                                     "magnetic), e.g. {aerodynamic: 1.378e-5 N m}");
       for (std::size_t i = 0; i < cm.entries().size(); ++i) {
         s.compare.emplace_back(disturbance_torque_names.parse(cm.name(i)),
-                               cm.entries()[i].as_quantity(dimension::torque, "N m", rules::compared_torque));
+                               cm.entries()[i].as_quantity(dimension::torque, "N m"));
       }
     }
     if (auto c = entry(m, "compare_source")) s.compare_source = c->as_nonempty_text("a text naming the published source");
@@ -1714,12 +1695,12 @@ class case_reader {
     } else {
       note_default(key + ".wheel_axis", "y");
     }
-    s.wheel_momentum = optional_quantity(m, key, "wheel_momentum", dimension::momentum, "N m s", rules::momentum_capacity, s.wheel_momentum);
-    s.wheel_max_torque = optional_quantity(m, key, "wheel_max_torque", dimension::torque, "N m", rules::optional_torque, 0.0);
-    s.wheel_mass = optional_quantity(m, key, "wheel_mass", dimension::mass, mass_unit, rules::optional_mass, 0.0);
-    s.torque_margin = optional_quantity(m, key, "torque_margin", dimension::dimensionless, "", rules::margin, 0.0);
-    s.momentum_margin = optional_quantity(m, key, "momentum_margin", dimension::dimensionless, "", rules::margin, 0.0);
-    s.dipole_margin = optional_quantity(m, key, "dipole_margin", dimension::dimensionless, "", rules::margin, 0.0);
+    s.wheel_momentum = optional_quantity(m, key, "wheel_momentum", dimension::momentum, "N m s", s.wheel_momentum);
+    s.wheel_max_torque = optional_quantity(m, key, "wheel_max_torque", dimension::torque, "N m", 0.0);
+    s.wheel_mass = optional_quantity(m, key, "wheel_mass", dimension::mass, mass_unit, 0.0);
+    s.torque_margin = optional_quantity(m, key, "torque_margin", dimension::dimensionless, "", 0.0);
+    s.momentum_margin = optional_quantity(m, key, "momentum_margin", dimension::dimensionless, "", 0.0);
+    s.dipole_margin = optional_quantity(m, key, "dipole_margin", dimension::dimensionless, "", 0.0);
     const auto time = entry(m, "unloading_time");
     const auto orbits = entry(m, "unloading_orbits");
     if (time && orbits) {
@@ -1727,28 +1708,19 @@ class case_reader {
                    "either unloading_time or unloading_orbits");
     }
     if (time) {
-      s.unloading_time = time->as_quantity(dimension::time, time_unit, rules::history_step);
+      s.unloading_time = time->as_quantity(dimension::time, time_unit);
     } else {
-      s.unloading_orbits = optional_quantity(m, key, "unloading_orbits", dimension::dimensionless, "", rules::orbit_count,
+      s.unloading_orbits = optional_quantity(m, key, "unloading_orbits", dimension::dimensionless, "",
                                              s.unloading_orbits);
     }
-    s.field_min = optional_quantity(m, key, "field_min", dimension::magnetic_field, "T", rules::optional_field, 0.0);
-    s.magnetorquer_dipole = optional_quantity(m, key, "magnetorquer_dipole", dimension::dipole, "A m^2", rules::optional_dipole, 0.0);
-    s.magnetorquer_saturation_dipole = optional_quantity(m, key, "magnetorquer_saturation_dipole", dimension::dipole, "A m^2",
-                                                         rules::optional_dipole, 0.0);
-    s.magnetorquer_mass = optional_quantity(m, key, "magnetorquer_mass", dimension::mass, mass_unit, rules::optional_mass, 0.0);
-    if (auto n = entry(m, "magnetorquers")) s.magnetorquers = read_integer(*n, 0, 100, std::string(rules::torquer_count.expected));
+    s.field_min = optional_quantity(m, key, "field_min", dimension::magnetic_field, "T", 0.0);
+    s.magnetorquer_dipole = optional_quantity(m, key, "magnetorquer_dipole", dimension::dipole, "A m^2", 0.0);
+    s.magnetorquer_saturation_dipole = optional_quantity(m, key, "magnetorquer_saturation_dipole", dimension::dipole, "A m^2", 0.0);
+    s.magnetorquer_mass = optional_quantity(m, key, "magnetorquer_mass", dimension::mass, mass_unit, 0.0);
+    if (auto n = entry(m, "magnetorquers")) s.magnetorquers = read_integer(*n, "an integer in [0, 100], e.g. 3");
     else note_default(key + ".magnetorquers", std::to_string(s.magnetorquers));
-    s.initial_rate = optional_quantity(m, key, "initial_rate", dimension::angular_rate, "deg/s", rules::rate, s.initial_rate);
-    s.final_rate = optional_quantity(m, key, "final_rate", dimension::angular_rate, "deg/s", rules::rate, s.final_rate);
-    if (s.final_rate > s.initial_rate) {
-      entry(m, "final_rate") ? entry(m, "final_rate")->fail("value '" + entry(m, "final_rate")->written() +
-                                                                "' is above initial_rate " + rules::shown(s.initial_rate, rules::rate),
-                                                            "a final rate <= initial_rate")
-                             : entry(m, "initial_rate")->fail("value '" + entry(m, "initial_rate")->written() +
-                                                                  "' is below final_rate " + rules::shown(s.final_rate, rules::rate),
-                                                              "an initial rate >= final_rate");
-    }
+    s.initial_rate = optional_quantity(m, key, "initial_rate", dimension::angular_rate, "deg/s", s.initial_rate);
+    s.final_rate = optional_quantity(m, key, "final_rate", dimension::angular_rate, "deg/s", s.final_rate);
     return s;
   }
 
@@ -1779,7 +1751,7 @@ class case_reader {
 case_settings load_case_text(const std::string& yaml_text, const std::string& display_name) {
   case_settings settings;
   settings.file = display_name;
-  const yaml_value root = io_detail::parse_document(yaml_text, display_name);
+  const yaml_value root = io_detail::parse_document(yaml_text, display_name, &settings.locations);
   try {
     case_reader(settings).read(root);
   } catch (const YAML::Exception& e) {

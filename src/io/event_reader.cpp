@@ -9,20 +9,7 @@
 namespace satforge::io_detail {
 namespace {
 
-namespace rules = case_rules;
-
-// Any finite value: the ranges are validate_event's (read once, check once).
-constexpr rules::value_range any_time{-rules::infinity, false, rules::infinity, false, 1.0, "s", "a finite time, e.g. 2 h"};
-constexpr rules::value_range any_speed{-rules::infinity, false, rules::infinity, false, 1.0, "m/s",
-                                       "a finite velocity, e.g. 10 m/s"};
-
-/// A name of `table`, with a "did you mean" for anything else.
-template <class Enum, std::size_t N>
-Enum read_choice(const yaml_value& v, const name_table<Enum, N>& table) {
-  const std::string text = v.as_text(table.one_of());
-  if (const auto value = table.find(text)) return *value;
-  v.fail(table.unknown(text), table.one_of());
-}
+// The values' ranges are validate_event's (read once, check once).
 
 /// A crossing named `v` (ascending_node, ..., penumbra).
 event_settings read_crossing(const yaml_value& v) {
@@ -72,9 +59,9 @@ manoeuvre_event_settings read_manoeuvre(const yaml_value& v) {
   s.at = read_instant(m.require("at", "the instant of the burn: a time after the start (e.g. 2 h) or an epoch"));
   // Plain numbers are m/s here (not km/s: a manoeuvre's delta-v is small).
   s.delta_v = m.require("delta_v", "a list of 3 velocities in the frame, e.g. [0, 10 m/s, 0] (plain numbers in m/s)")
-                  .as_vec3(dimension::velocity, "m/s", any_speed);
+                  .as_vec3(dimension::velocity, "m/s");
   if (auto f = m.find("frame")) s.frame = read_choice(*f, manoeuvre_frame_names);
-  if (auto isp = m.find("isp")) s.specific_impulse = isp->as_quantity(dimension::time, "s", any_time);
+  if (auto isp = m.find("isp")) s.specific_impulse = isp->as_quantity(dimension::time, "s");
   return s;
 }
 
@@ -110,7 +97,7 @@ event_settings read_event(const yaml_value& item) {
   switch (form_kind) {
     case event_form::event: e = read_crossing(*form); break;
     case event_form::altitude:
-      e.event = altitude_event_settings{form->as_quantity(dimension::length, "km", rules::any_length)};
+      e.event = altitude_event_settings{form->as_quantity(dimension::length, "km")};
       break;
     case event_form::date: e.event = date_event_settings{event_time{read_epoch(*form), 0.0}}; break;
     case event_form::at: e.event = date_event_settings{read_instant(*form)}; break;

@@ -43,6 +43,13 @@ const char* kind_of(const YAML::Node& node) {
 yaml_value::yaml_value(YAML::Node node, std::string key, std::shared_ptr<const std::string> file, YAML::Mark mark)
     : m_node(std::move(node)), m_key(std::move(key)), m_file(std::move(file)), m_mark(mark) {}
 
+yaml_value yaml_value::child(YAML::Node node, std::string key, YAML::Mark mark) const {
+  yaml_value out(std::move(node), std::move(key), m_file, mark);
+  out.m_locations = m_locations;
+  if (m_locations) m_locations->record(out.location(), out.written());
+  return out;
+}
+
 std::string yaml_value::child_key(std::string_view name) const {
   return m_key.empty() ? std::string(name) : m_key + "." + std::string(name);
 }
@@ -107,8 +114,7 @@ bool yaml_value::as_bool(std::string_view expected) const {
   fail("value '" + s + "' is not a boolean", expected);
 }
 
-double yaml_value::as_quantity(dimension dim, std::string_view default_unit,
-                               const case_rules::value_range& range) const {
+double yaml_value::as_quantity(dimension dim, std::string_view default_unit) const {
   const std::string example_text = std::string(describe(dim)) + ", e.g. " + std::string(example(dim));
   const std::string text = as_text(example_text);
   double value = 0.0;
@@ -117,17 +123,16 @@ double yaml_value::as_quantity(dimension dim, std::string_view default_unit,
   } catch (const invalid_input& e) {
     fail_with(e.what());
   }
-  if (!range.contains(value)) fail("value '" + text + "' is out of range", range.expected);
   return value;
 }
 
-vec3 yaml_value::as_vec3(dimension dim, std::string_view default_unit, const case_rules::value_range& range) const {
+vec3 yaml_value::as_vec3(dimension dim, std::string_view default_unit) const {
   const std::string expected = "a list of 3 values, each " + std::string(describe(dim)) + ", e.g. [" +
                                std::string(example(dim)) + ", 0, 0]";
   const std::vector<yaml_value> items = as_list(expected);
   if (items.size() != 3) fail("value '" + written() + "' has " + std::to_string(items.size()) + " items", expected);
   vec3 v;
-  for (int i = 0; i < 3; ++i) v[i] = items[static_cast<std::size_t>(i)].as_quantity(dim, default_unit, range);
+  for (int i = 0; i < 3; ++i) v[i] = items[static_cast<std::size_t>(i)].as_quantity(dim, default_unit);
   return v;
 }
 
@@ -137,7 +142,7 @@ std::vector<yaml_value> yaml_value::as_list(std::string_view expected) const {
   std::size_t i = 0;
   for (const YAML::Node& item : m_node) {
     // An empty item ("-" alone) has no useful position of its own: report it at the list.
-    items.emplace_back(item, m_key + "[" + std::to_string(i) + "]", m_file, item.IsNull() ? m_mark : mark_of(item, m_mark));
+    items.push_back(child(item, m_key + "[" + std::to_string(i) + "]", item.IsNull() ? m_mark : mark_of(item, m_mark)));
     ++i;
   }
   return items;
@@ -164,7 +169,7 @@ yaml_map yaml_value::as_any_map(std::string_view expected) const {
     const bool at_key = it->second.IsNull() ||
                         ((it->second.IsMap() || it->second.IsSequence()) && it->second.Style() != YAML::EmitterStyle::Flow);
     const YAML::Mark value_mark = at_key ? key_at.m_mark : mark_of(it->second, key_at.m_mark);
-    map.m_entries.emplace_back(it->second, child_key(name), m_file, value_mark);
+    map.m_entries.push_back(child(it->second, child_key(name), value_mark));
   }
   return map;
 }
@@ -195,7 +200,7 @@ yaml_value yaml_map::require(std::string_view name, std::string_view expected) c
   m_self.fail("missing required key '" + std::string(name) + "'", expected);
 }
 
-yaml_value parse_document(const std::string& text, const std::string& display_name) {
+yaml_value parse_document(const std::string& text, const std::string& display_name, input_locations* locations) {
   auto file = std::make_shared<const std::string>(display_name);
   const auto at = [&](const YAML::Mark& m) {
     return display_name + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
@@ -210,7 +215,9 @@ yaml_value parse_document(const std::string& text, const std::string& display_na
     throw invalid_input(at(documents[1].Mark()) + ": a second YAML document starts here: expected one case per file");
   }
   const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
-  return yaml_value(root, "", std::move(file), root.IsNull() ? YAML::Mark() : mark_of(root, YAML::Mark()));
+  yaml_value out(root, "", std::move(file), root.IsNull() ? YAML::Mark() : mark_of(root, YAML::Mark()));
+  out.m_locations = locations;
+  return out;
 }
 
 }  // namespace satforge::io_detail

@@ -1,6 +1,6 @@
 #pragma once
 /// @file yaml_value.hpp  (internal to src/io) A YAML node of an input file together with its
-/// dotted key and its position, with readers that check types, units and ranges and throw
+/// dotted key and its position, with readers that check types and units and throw
 /// invalid_input messages "<file>:<line>:<column>: <key>: <problem>: expected <what>".
 /// The only place besides the loader that sees yaml-cpp.
 #include <yaml-cpp/yaml.h>
@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "../analyses/case_rules.hpp"
 #include "satforge/core/input_location.hpp"
+#include "satforge/core/name_table.hpp"
 #include "satforge/core/types.hpp"
 #include "satforge/io/quantity.hpp"
 
@@ -54,12 +54,12 @@ class yaml_value {
   /// true or false (also True, TRUE, False, FALSE; the YAML 1.2 core schema); `expected` for
   /// the message of anything else.
   bool as_bool(std::string_view expected = "true or false") const;
-  /// A quantity of dimension `dim` in SI units (plain numbers in `default_unit`), checked
-  /// against `range`.
-  double as_quantity(dimension dim, std::string_view default_unit, const case_rules::value_range& range) const;
+  /// A quantity of dimension `dim` in SI units (plain numbers in `default_unit`); its range is
+  /// validate()'s.
+  double as_quantity(dimension dim, std::string_view default_unit) const;
   /// A list of three quantities (each as in as_quantity), e.g. `[6878.137 km, 0 km, 0 km]` or
   /// `[6878.137, 0, 0]` in `default_unit`.
-  vec3 as_vec3(dimension dim, std::string_view default_unit, const case_rules::value_range& range) const;
+  vec3 as_vec3(dimension dim, std::string_view default_unit) const;
   /// The items of a list, keyed "<key>[i]".
   std::vector<yaml_value> as_list(std::string_view expected) const;
   /// A map whose keys are all in `allowed` (an unknown key is an error with a "did you mean"),
@@ -73,6 +73,12 @@ class yaml_value {
   std::string m_key;
   std::shared_ptr<const std::string> m_file;
   YAML::Mark m_mark;
+  /// Where the values read from this node's maps and lists are recorded (none: not recorded).
+  input_locations* m_locations = nullptr;
+
+  /// `child` of this node, with this node's file and record, recorded there.
+  yaml_value child(YAML::Node node, std::string key, YAML::Mark mark) const;
+  friend yaml_value parse_document(const std::string&, const std::string&, input_locations*);
 };
 
 /// A map read by yaml_value::as_map: its entries in the order written.
@@ -98,8 +104,19 @@ class yaml_map {
   std::vector<yaml_value> m_entries;
 };
 
+/// A name of `table` (with a "did you mean" for anything else), e.g. read_choice(v,
+/// shadow_model_names); the one reader of a choice for the case file's sections and events.
+template <class Enum, std::size_t N, std::size_t A>
+Enum read_choice(const yaml_value& v, const name_table<Enum, N, A>& table) {
+  const std::string text = v.as_text(table.one_of());
+  if (const auto value = table.find(text)) return *value;
+  v.fail(table.unknown(text), table.one_of());
+}
+
 /// Parses one YAML document; a syntax error, or more than one document, is an invalid_input
-/// naming the file, line and column.
-yaml_value parse_document(const std::string& text, const std::string& display_name);
+/// naming the file, line and column. Every map entry and list item read from it is recorded in
+/// `locations` (when given) under its dotted key, with its position and its text as written.
+yaml_value parse_document(const std::string& text, const std::string& display_name,
+                          input_locations* locations = nullptr);
 
 }  // namespace satforge::io_detail

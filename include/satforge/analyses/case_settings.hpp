@@ -115,6 +115,9 @@ struct environment_settings {
   /// Names, parameter ranges and the space-weather values; throws invalid_input naming the
   /// location, the key, the value and what was expected.
   void validate() const;
+  /// As validate(), naming the case file's positions of the keys in `locations` (the case's
+  /// case_settings::locations; case_settings::validate() calls this).
+  void validate(const input_locations& locations) const;
 };
 
 /// Parameters of one analysis: one alternative per analysis, and so the registry of the analyses
@@ -173,6 +176,10 @@ struct case_settings {
   /// Defaults that were applied because the case did not say, as "key = value (default)"; the
   /// report prints them.
   std::vector<std::string> defaults_applied;
+  /// Where each key of the case file was written (file:line:column and the value as written),
+  /// recorded by the case loader; validate() names these positions. Empty for settings built
+  /// in C++ or Python (messages then name the case, or the section's `where`).
+  input_locations locations;
 
   /// Cross-field checks (e.g. step <= duration, e and a consistent); throws invalid_input naming
   /// the location, the key, the value and what was expected.

@@ -130,7 +130,8 @@ TEST_CASE("case loader: mean anomaly and hyperbolic orbits", "[io][case]") {
 }
 
 TEST_CASE("case loader errors: out-of-range value, from a file", "[io][case][errors]") {
-  CHECK_THROWS_WITH(load_case_file(data_dir + "bad_eccentricity.yaml"),
+  // The loader reads, validate() checks (as run_case and `satforge validate` do), at the value's position.
+  CHECK_THROWS_WITH(load_case_file(data_dir + "bad_eccentricity.yaml").validate(),
                     data_dir + "bad_eccentricity.yaml:7:19: orbit.keplerian.eccentricity: value '-0.1' is out of "
                                "range: expected a number >= 0");
   CHECK(error_of(with_orbit("  circular: {altitude: 500 km, inclination: 200 deg}\n")) ==
@@ -139,6 +140,29 @@ TEST_CASE("case loader errors: out-of-range value, from a file", "[io][case][err
              StartsWith("x.yaml:4:24: orbit.circular.altitude: value '-5 km' is out of range: expected a length > 0"));
   CHECK_THAT(error_of(with_orbit(good_keplerian, "propagation: {step: 0 s}\nanalyses: [propagate]\n")),
              StartsWith("x.yaml:5:21: propagation.step: value '0 s' is out of range: expected a time > 0"));
+}
+
+TEST_CASE("case loader: the location map, read once and check once", "[io][case][locations]") {
+  // Line 4 is "  circular: {altitude: 500 km, inclination: 200 deg}": inclination's value starts at
+  // column 45 (counted by hand), the key path as the loader writes it.
+  const case_settings s = load_case_text(with_orbit("  circular: {altitude: 500 km, inclination: 200 deg}\n"), "x.yaml");
+  // The loader only reads: the out-of-range inclination is in the settings, SI (200 deg in rad).
+  CHECK(s.orbit.inclination == Approx(200.0 * satforge::deg));
+  const input_locations::entry* at = s.locations.find("orbit.circular.inclination");
+  REQUIRE(at != nullptr);
+  CHECK(at->where.describe() == "x.yaml:4:45");
+  CHECK(at->written == "200 deg");
+  CHECK(s.locations.has("analyses[0]"));
+  CHECK_FALSE(s.locations.has("propagation.step"));  // not in the file: validate() names the section
+  // validate() is the one check, and names the recorded position and text.
+  CHECK_THROWS_WITH(s.validate(), "x.yaml:4:45: orbit.circular.inclination: value '200 deg' is out of range: expected "
+                                  "an angle in [0, 180] deg");
+  // The same settings built in code have no locations: the value in the display unit, no position.
+  case_settings code = s;
+  code.locations = input_locations{};
+  code.orbit.where = input_location{};
+  CHECK_THROWS_WITH(code.validate(), "<input>: orbit.circular.inclination: value 200 deg is out of range: expected an "
+                                     "angle in [0, 180] deg");
 }
 
 TEST_CASE("case loader errors: unknown keys with a suggestion", "[io][case][errors]") {
@@ -594,8 +618,10 @@ forces: {drag: true}
                                    "bad.yaml"),
                     Catch::Contains("bad.yaml:7:") && Catch::Contains("environment.space_weather") &&
                         Catch::Contains("'default'") && Catch::Contains("space_weather only with atmosphere: nrlmsise00"));
+  // A range: validate()'s (the loader reads only).
   CHECK_THROWS_WITH(load_case_text(head + "environment: {atmosphere: nrlmsise00, space_weather: {constant: {ap: 500}}}\n"
                                           "analyses: [propagate]\n",
-                                   "ap.yaml"),
+                                   "ap.yaml")
+                        .validate(),
                     Catch::Contains("environment.space_weather.constant.ap") && Catch::Contains("[0, 400]"));
 }

@@ -219,10 +219,11 @@ TEST_CASE("validate: force names and gravity degree and order", "[io][validate][
                     "forces.gravity.model: value 'egm2008' is not a known gravity model: expected one of point_mass, "
                     "zonal, egm96, jgm3, file");
   s.forces.gravity = {gravity_model_kind::zonal, 7, 0};
-  CHECK(error_of(s) == "<input>: forces.gravity.degree: value 7 is out of range for model zonal: expected an integer "
+  // One degree message for case files and code (the loader's): the expected text names the model.
+  CHECK(error_of(s) == "<input>: forces.gravity.degree: value 7 is out of range: expected an integer "
                        "in [2, 6] for model zonal");
   s.forces.gravity = {gravity_model_kind::egm96, 121, 0};
-  CHECK_THAT(error_of(s), Contains("value 121 is out of range for model egm96: expected an integer in [2, 120]"));
+  CHECK_THAT(error_of(s), Contains("value 121 is out of range: expected an integer in [2, 120] for model egm96"));
   s.forces.gravity = {gravity_model_kind::egm96, 8, 9};
   CHECK(error_of(s) == "<input>: forces.gravity.order: value 9 is greater than the degree (8): expected an integer in "
                        "[0, 8] (0 <= order <= degree)");
