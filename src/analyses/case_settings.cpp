@@ -275,7 +275,7 @@ void validate_propagator_fit(const case_settings& c) {
     }
   }
   if (p.propagator == propagator_kind::sgp4 && c.orbit.kind != orbit_settings::form::tle) {
-    fail(p.where, "propagation.propagator", "'sgp4'",
+    fail(report_site{c.locations, p.where}, "propagation.propagator", "'sgp4'",
          "needs mean elements, but the orbit is given as orbit." + form_name(c.orbit.kind),
          "orbit.tle (two lines, or file and catalog_number) for propagator: sgp4");
   }
@@ -366,9 +366,10 @@ void validate_spacecraft_model(const case_settings& c) {
     double total = 0.0;
     for (const mass_component& k : m.components) total += k.mass;
     if (std::abs(c.spacecraft.mass - total) > 1e-3 * total) {
-      fail(at, "spacecraft.mass", rules::shown(c.spacecraft.mass, rules::mass),
+      fail(site, "spacecraft.mass", rules::shown(c.spacecraft.mass, rules::mass),
            "differs from the components' total " + rules::number_text(total) + " kg",
-           "the sum of spacecraft.components[*].mass within 0.1 %");
+           std::string("the sum of spacecraft.components[*].mass within 0.1 %") +
+               (site.given("spacecraft.mass") ? " (or no mass)" : ""));
     }
   }
 }

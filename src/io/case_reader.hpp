@@ -114,8 +114,8 @@ class case_reader {
   static bool lists_analysis_where(const std::optional<yaml_value>& analyses, bool analysis_info::*flag);
   /// The names of the analyses whose registry row has `flag`, e.g. "atomic_oxygen, debris".
   static std::string analyses_where(bool analysis_info::*flag);
-  /// spacecraft.mass against the sum of the components: the mass defaults to the sum, and a
-  /// given mass must agree with it within 0.1 %.
+  /// spacecraft.mass from the components: without a mass, the components' sum (validate()
+  /// compares a given mass with it).
   void check_component_mass(const std::optional<yaml_map>& m, spacecraft_settings& sc);
   /// The surface keys of `m` (absorptivity, specular_reflectivity, diffuse_reflectivity and,
   /// when `with_cd`, drag_coefficient) over `s` (validate() checks the fractions and their sum).

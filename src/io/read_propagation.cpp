@@ -19,11 +19,7 @@ void case_reader::read_propagation(const std::optional<yaml_value>& v) {
   }
   if (auto name = entry(m, "propagator")) {
     p.propagator = read_choice(*name, propagator_kind_names);
-    m_propagator_at = name->position();
-    if (p.propagator == propagator_kind::sgp4 && m_out.orbit.kind != orbit_settings::form::tle) {
-      name->fail("value 'sgp4' needs mean elements, but the orbit is given as " + m_out.orbit.where.key,
-                 "orbit.tle (two lines, or file and catalog_number) for propagator: sgp4");
-    }
+    m_propagator_at = name->position();  // (validate() checks that it fits the orbit)
   } else {
     note_default("propagation.propagator", std::string(to_string(defaults.propagator)));
   }

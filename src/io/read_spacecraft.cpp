@@ -47,14 +47,7 @@ void case_reader::check_component_mass(const std::optional<yaml_map>& m, spacecr
   if (!(total > 0.0)) {
     entry(m, "components")->fail("the components' total mass is 0", "components whose masses sum to more than 0 kg");
   }
-  if (auto given = entry(m, "mass")) {
-    if (std::abs(sc.mass - total) > 1e-3 * total) {
-      given->fail("value '" + given->written() + "' differs from the components' total " + number_text(total) +
-                      " kg",
-                  "the sum of spacecraft.components[*].mass within 0.1 % (or no mass)");
-    }
-    return;
-  }
+  if (entry(m, "mass")) return;  // validate() checks it against the components' total
   // The mass default was noted by optional_quantity: replace it by the components' sum.
   if (!m_out.defaults_applied.empty() && m_out.defaults_applied.back().rfind("spacecraft.mass = ", 0) == 0) {
     m_out.defaults_applied.pop_back();
