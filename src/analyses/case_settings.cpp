@@ -317,6 +317,43 @@ void check_surface(const report_site& site, const std::string& key, const surfac
   }
 }
 
+/// "x, y, z" in cm.
+std::string vec_cm(const vec3& v) {
+  return rules::number_text(v.x() * 100.0) + ", " + rules::number_text(v.y() * 100.0) + ", " +
+         rules::number_text(v.z() * 100.0);
+}
+
+/// spacecraft.components: each mass in range and a total > 0 (spacecraft.mass defaults to it).
+void validate_component_masses(const spacecraft_model_settings& m, const report_site& site) {
+  if (m.components.empty()) return;
+  double total = 0.0;
+  for (std::size_t i = 0; i < m.components.size(); ++i) {
+    check(site, "spacecraft.components[" + std::to_string(i) + "].mass", m.components[i].mass, rules::component_mass);
+    total += m.components[i].mass;
+  }
+  if (!(total > 0.0)) {
+    throw invalid_input(site.at("spacecraft.components").describe() +
+                        ": spacecraft.components: the components' total mass is 0: expected components whose masses "
+                        "sum to more than 0 kg");
+  }
+}
+
+/// Each component inside the body box, when both are given and spacecraft.components_inside_body.
+void check_inside_body(const spacecraft_model_settings& m, const report_site& site) {
+  if (!m.has_body || !m.components_inside_body) return;
+  const vec3 lo = m.body_corner, hi = m.body_corner + m.body_size;
+  for (std::size_t i = 0; i < m.components.size(); ++i) {
+    const mass_component& k = m.components[i];
+    const vec3 a = k.bounds_min(), b = k.bounds_max();
+    if ((a.array() < lo.array() - 1e-9).any() || (b.array() > hi.array() + 1e-9).any()) {
+      const std::string key = "spacecraft.components[" + std::to_string(i) + "]";
+      throw invalid_input(site.at(key).describe() + ": " + key + ": component '" + k.name + "' spans [" + vec_cm(a) +
+                          "] to [" + vec_cm(b) + "] cm, outside the body box [" + vec_cm(lo) + "] to [" + vec_cm(hi) +
+                          "] cm: expected a component inside spacecraft.body (or components_inside_body: false)");
+    }
+  }
+}
+
 /// The values of the panels and components at their positions (their own validate() follows).
 void check_parts(const spacecraft_model_settings& m, const report_site& site) {
   check_surface(site, "spacecraft.surface", m.surface, false);
@@ -328,7 +365,6 @@ void check_parts(const spacecraft_model_settings& m, const report_site& site) {
   for (std::size_t i = 0; i < m.components.size(); ++i) {
     const mass_component& k = m.components[i];
     const std::string key = "spacecraft.components[" + std::to_string(i) + "]";
-    check(site, key + ".mass", k.mass, rules::component_mass);
     switch (k.shape) {
       case component_shape::point_mass: break;
       case component_shape::cylinder_shell:
@@ -355,6 +391,7 @@ void validate_spacecraft_model(const case_settings& c) {
   check(site, "spacecraft.body.corner", m.body_corner, rules::body_position);
   check(site, "spacecraft.residual_dipole", m.residual_dipole, rules::any_dipole);
   check_parts(m, site);
+  check_inside_body(m, site);
   try {
     m.surface.validate();
     for (const panel& p : m.panels) p.validate();
@@ -471,6 +508,7 @@ void case_settings::validate() const {
   validate_orbit(orbit, locations);
   validate_propagation(propagation, locations);
   validate_events(propagation, start);
+  validate_component_masses(spacecraft_model, report_site{locations, spacecraft_model.where});
   validate_spacecraft(spacecraft, report_site{locations, case_file});
   validate_forces(forces, case_file, locations);
   environment.validate(locations);

@@ -125,7 +125,6 @@ class case_reader {
   /// A panel as read: make_panel's unit normal, the values as given (validate() checks them at
   /// their positions; make_panel would check them here, without).
   static panel panel_as_read(double area, const vec3& normal, const vec3& centre, const surface_properties& surface);
-  static std::string vec_cm(const vec3& v);
   /// One spacecraft.components entry, its values as given: the component factories
   /// (mass_component.hpp) give the shape and frame, validate() checks the values at their positions.
   mass_component read_component(const yaml_value& item);

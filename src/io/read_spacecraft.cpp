@@ -44,9 +44,6 @@ void case_reader::read_spacecraft(const std::optional<yaml_value>& v) {
 void case_reader::check_component_mass(const std::optional<yaml_map>& m, spacecraft_settings& sc) {
   double total = 0.0;
   for (const mass_component& c : m_out.spacecraft_model.components) total += c.mass;
-  if (!(total > 0.0)) {
-    entry(m, "components")->fail("the components' total mass is 0", "components whose masses sum to more than 0 kg");
-  }
   if (entry(m, "mass")) return;  // validate() checks it against the components' total
   // The mass default was noted by optional_quantity: replace it by the components' sum.
   if (!m_out.defaults_applied.empty() && m_out.defaults_applied.back().rfind("spacecraft.mass = ", 0) == 0) {
@@ -122,20 +119,7 @@ void case_reader::read_spacecraft_model(const std::optional<yaml_map>& m, const 
   } else if (m_torques) {
     note_default("spacecraft.residual_dipole", "[0, 0, 0] A m^2");
   }
-  // The components must fit the body box (when both are given and the check is on).
-  if (model.has_body && model.components_inside_body && !model.components.empty()) {
-    const vec3 lo = model.body_corner, hi = model.body_corner + model.body_size;
-    const std::vector<yaml_value> items = entry(m, "components")->as_list("");
-    for (std::size_t i = 0; i < model.components.size(); ++i) {
-      const mass_component& c = model.components[i];
-      const vec3 a = c.bounds_min(), b = c.bounds_max();
-      if ((a.array() < lo.array() - 1e-9).any() || (b.array() > hi.array() + 1e-9).any()) {
-        items[i].fail("component '" + c.name + "' spans [" + vec_cm(a) + "] to [" + vec_cm(b) +
-                          "] cm, outside the body box [" + vec_cm(lo) + "] to [" + vec_cm(hi) + "] cm",
-                      "a component inside spacecraft.body (or components_inside_body: false)");
-      }
-    }
-  }
+  // validate() checks that the components fit the body box.
 }
 
 panel case_reader::panel_as_read(double area, const vec3& normal, const vec3& centre, const surface_properties& surface) {
@@ -146,11 +130,6 @@ panel case_reader::panel_as_read(double area, const vec3& normal, const vec3& ce
   p.specular_reflectivity = surface.specular_reflectivity;
   p.diffuse_reflectivity = surface.diffuse_reflectivity;
   return p;
-}
-
-std::string case_reader::vec_cm(const vec3& v) {
-  return number_text(v.x() * 100.0) + ", " + number_text(v.y() * 100.0) + ", " +
-         number_text(v.z() * 100.0);
 }
 
 mass_component case_reader::read_component(const yaml_value& item) {

@@ -165,6 +165,41 @@ TEST_CASE("case loader: the location map, read once and check once", "[io][case]
                                      "angle in [0, 180] deg");
 }
 
+TEST_CASE("case errors moved from the reader to validate() keep the reader's messages", "[io][case][locations][errors]") {
+  // Each expected message is the one the reader gave when it checked these values itself (satforge
+  // before read once, check once); line:column counted in the YAML texts below.
+  const std::string head = "name: t\nepoch: 2005-01-01T00:00:00Z\norbit:\n  circular: {altitude: 500 km, inclination: 98 deg}\n";
+  // Lines 5-11: a spacecraft with a body, one panel and one component (line 9 the panel, 11 the component).
+  const auto torque_case = [&](const std::string& panel_area, const std::string& component_mass,
+                               const std::string& analyses) {
+    return head + "spacecraft:\n  mass: 10 kg\n  body: {box: [20 cm, 20 cm, 30 cm]}\n  panels:\n    - {area: " + panel_area +
+           ", normal: [1, 0, 0], centre: [0, 0, 0]}\n  components:\n    - {name: bus, kind: solid_box, mass: " +
+           component_mass + ", box: [20 cm, 20 cm, 30 cm], corner: [0 cm, 0 cm, 0 cm]}\nanalyses:\n" + analyses;
+  };
+  CHECK(error_of(torque_case("1 m^2", "10 kg", "  - disturbance_torques\n  - actuator_sizing: {final_rate: 20 deg/s}\n")) ==
+        "x.yaml:14:35: analyses[1].actuator_sizing.final_rate: value '20 deg/s' is above initial_rate 10 deg/s: "
+        "expected a final rate <= initial_rate");
+  CHECK(error_of(torque_case("1 m^2", "10 kg", "  - disturbance_torques: {mode: time_history, orbits: 0.5}\n")) ==
+        "x.yaml:13:55: analyses[0].disturbance_torques.orbits: value '0.5' is less than one orbit: expected at least 1 "
+        "orbit for mode time_history (the statistics are over whole orbits)");
+  CHECK(error_of(torque_case("-1 m^2", "10 kg", "  - disturbance_torques\n")) ==
+        "x.yaml:9:14: spacecraft.panels[0].area: value '-1 m^2' is out of range: expected an area >= 0, e.g. 1 m^2");
+  CHECK(error_of(torque_case("1 m^2", "-10 kg", "  - disturbance_torques\n")) ==
+        "x.yaml:11:42: spacecraft.components[0].mass: value '-10 kg' is out of range: expected a mass >= 0, e.g. 5.9 kg");
+  CHECK(error_of(head + "analyses:\n  - design_rgt: {min_altitude: 600 km, max_altitude: 400 km}\n") ==
+        "x.yaml:6:54: analyses[0].design_rgt.max_altitude: value '400 km' is below min_altitude: expected a length >= "
+        "min_altitude (600 km)");
+  CHECK(error_of(head + "analyses:\n  - debris: {year: 1980}\n") ==
+        "x.yaml:6:20: analyses[0].debris.year: value '1980' is out of range: expected a year in [1988, 2100] (NASA-91 "
+        "growth laws start in 1988)");
+  CHECK_THAT(error_of(head + "analyses:\n  - design_walker: {pattern: '56:24/5/1', altitude: 23222 km}\n"),
+             StartsWith("x.yaml:6:30: analyses[0].design_walker.pattern: value '56:24/5/1' is not a valid pattern ("));
+  CHECK(error_of(head + "propagation: {propagator: numerical}\nforces: {srp: {solar_irradiance: 1e9 W/m^2}}\n"
+                        "analyses: [propagate]\n") ==
+        "x.yaml:6:34: forces.srp.solar_irradiance: value '1e9 W/m^2' is out of range: expected an irradiance in [0, "
+        "299792.458] W/m^2 (at 1 au), e.g. 1361 W/m^2");
+}
+
 TEST_CASE("case loader errors: unknown keys with a suggestion", "[io][case][errors]") {
   CHECK(error_of(with_orbit("  keplerian:\n    semi_major_axis: 7000\n    eccentrcity: 0.1\n    inclination: 98\n")) ==
         "x.yaml:6:5: orbit.keplerian.eccentrcity: unknown key 'eccentrcity' (did you mean 'eccentricity'?): expected "
