@@ -219,10 +219,10 @@ void analysis_entry<actuator_sizing_settings>::validate(const actuator_sizing_se
   check(site, key + ".final_rate", s.final_rate, rules::rate);
   if (s.final_rate > s.initial_rate) {
     if (!site.given(key + ".final_rate") && site.given(key + ".initial_rate")) {
-      fail(site, key + ".initial_rate", rules::shown(s.initial_rate, rules::rate),
+      fail(site, key + ".initial_rate", s.initial_rate, rules::shown(s.initial_rate, rules::rate),
            "is below final_rate " + rules::shown(s.final_rate, rules::rate), "an initial rate >= final_rate");
     }
-    fail(site, key + ".final_rate", rules::shown(s.final_rate, rules::rate),
+    fail(site, key + ".final_rate", s.final_rate, rules::shown(s.final_rate, rules::rate),
          "is above initial_rate " + rules::shown(s.initial_rate, rules::rate), "a final rate <= initial_rate");
   }
 }

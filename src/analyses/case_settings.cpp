@@ -22,6 +22,7 @@ namespace rules = case_rules;
 using settings_checks::check;
 using settings_checks::check_integer;
 using settings_checks::fail;
+using settings_checks::fail_given;
 using settings_checks::report_site;
 using settings_checks::quoted;
 using settings_checks::require_positive;
@@ -192,7 +193,7 @@ void validate_gravity(const gravity_settings& g, const input_location& case_file
   if (!rule.has_degree) {
     // GM only: degree and order are not used (a case file that gives them is wrong).
     for (const std::string key : {"forces.gravity.degree", "forces.gravity.order"}) {
-      if (site.given(key)) fail(site, key, "", "is given for model " + model, "no degree or order for " + model + " (GM only)");
+      if (site.given(key)) fail_given(site, key, "is given for model " + model, "no degree or order for " + model + " (GM only)");
     }
     return;
   }
@@ -200,10 +201,10 @@ void validate_gravity(const gravity_settings& g, const input_location& case_file
   if (g.model == gravity_model_kind::file) validate_gravity_file(g, at);
   const std::string expected = rules::order_expected(rule, g.degree);
   if (g.order < 0 || (rule.zonal_only && g.order != 0)) {
-    fail(site, "forces.gravity.order", std::to_string(g.order), "is out of range", expected);
+    fail(site, "forces.gravity.order", double(g.order), std::to_string(g.order), "is out of range", expected);
   }
   if (g.order > g.degree) {
-    fail(site, "forces.gravity.order", std::to_string(g.order),
+    fail(site, "forces.gravity.order", double(g.order), std::to_string(g.order),
          "is greater than the degree (" + std::to_string(g.degree) + ")", expected);
   }
 }
@@ -403,7 +404,7 @@ void validate_spacecraft_model(const case_settings& c) {
     double total = 0.0;
     for (const mass_component& k : m.components) total += k.mass;
     if (std::abs(c.spacecraft.mass - total) > 1e-3 * total) {
-      fail(site, "spacecraft.mass", rules::shown(c.spacecraft.mass, rules::mass),
+      fail(site, "spacecraft.mass", c.spacecraft.mass, rules::shown(c.spacecraft.mass, rules::mass),
            "differs from the components' total " + rules::number_text(total) + " kg",
            std::string("the sum of spacecraft.components[*].mass within 0.1 %") +
                (site.given("spacecraft.mass") ? " (or no mass)" : ""));

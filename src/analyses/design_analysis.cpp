@@ -38,6 +38,8 @@ struct design_key {
   std::string prefix() const { return locations ? where.describe() + ": " : std::string(); }
   /// Whether the case file gave `name`.
   bool given(const std::string& name) const { return locations && locations->has(key + "." + name); }
+  /// Whether the case file gave `name` as the number `x` (the settings still hold it).
+  bool read(const std::string& name, double x) const { return locations && site().number(key + "." + name, x); }
   settings_checks::report_site site() const { return {*locations, where}; }
 };
 
@@ -50,13 +52,13 @@ bool given(double x) { return !std::isnan(x); }
 
 /// A value the case file gave is reported at its position as written (as the reader would).
 void check_range(const design_key& key, const std::string& name, double x, const rules::value_range& range) {
-  if (key.given(name)) settings_checks::check(key.site(), key.key + "." + name, x, range);
+  if (key.read(name, x)) settings_checks::check(key.site(), key.key + "." + name, x, range);
   if (!range.contains(x)) fail(key, name, rules::shown(x, range), std::string(range.expected));
 }
 
 /// An integer of the case file in [lower, upper], reported at its position.
 void check_given_integer(const design_key& key, const std::string& name, int x, int lower, int upper) {
-  if (key.given(name)) {
+  if (key.read(name, x)) {
     settings_checks::check_integer(key.site(), key.key + "." + name, x, lower, upper,
                                    "an integer in [" + std::to_string(lower) + ", " + std::to_string(upper) + "]");
   }
@@ -95,8 +97,8 @@ void check_design(const design_rgt_settings& s, const design_key& key) {
   if (s.days < 0) fail(key, "days", std::to_string(s.days), "an integer > 0");
   check_range(key, "min_altitude", s.min_altitude, rules::altitude);
   check_range(key, "max_altitude", s.max_altitude, rules::altitude);
-  if (s.max_altitude < s.min_altitude && key.given("max_altitude")) {
-    settings_checks::fail(key.site(), key.key + ".max_altitude", "", "is below min_altitude",
+  if (s.max_altitude < s.min_altitude && key.read("max_altitude", s.max_altitude)) {
+    settings_checks::fail(key.site(), key.key + ".max_altitude", s.max_altitude, "", "is below min_altitude",
                           "a length >= min_altitude (" + rules::shown(s.min_altitude, rules::altitude) + ")");
   }
   if (s.max_altitude < s.min_altitude)

@@ -332,7 +332,7 @@ void analysis_entry<disturbance_torques_settings>::validate(const disturbance_to
   check(site, key + ".gravity_gradient_angle", t.gravity_gradient_angle, rules::tilt_angle);
   check(site, key + ".orbits", t.orbits, rules::orbit_count);
   if (t.mode == torque_analysis_mode::time_history && t.orbits < 1.0) {
-    fail(site, key + ".orbits", rules::number_text(t.orbits), "is less than one orbit",
+    fail(site, key + ".orbits", t.orbits, rules::number_text(t.orbits), "is less than one orbit",
          "at least 1 orbit for mode time_history (the statistics are over whole orbits)");
   }
   check(site, key + ".step", t.step, rules::history_step);

@@ -108,7 +108,7 @@ int case_reader::read_integer(const yaml_value& v, const std::string& expected) 
   if (x != std::floor(x)) v.fail("value '" + text + "' is not an integer", expected);
   // Beyond an int it cannot be held, let alone be in range.
   if (std::abs(x) > std::numeric_limits<int>::max()) v.fail("value '" + text + "' is out of range", expected);
-  return static_cast<int>(x);
+  return static_cast<int>(v.read_as(x));
 }
 
 double case_reader::read_density(const yaml_value& v) {
@@ -133,7 +133,7 @@ double case_reader::read_density(const yaml_value& v) {
   } catch (const invalid_input&) {
     v.fail("value '" + text + "' is not a density", expected);
   }
-  return value;
+  return v.read_as(value);
 }
 
 std::optional<yaml_value> case_reader::entry(const std::optional<yaml_map>& map, std::string_view name) {

@@ -83,6 +83,11 @@ std::string yaml_value::written() const {
   return s;
 }
 
+double yaml_value::read_as(double si) const {
+  if (m_locations) m_locations->read_as(m_key, si);
+  return si;
+}
+
 void yaml_value::fail_with(const std::string& message) const {
   throw invalid_input(position() + ": " + (m_key.empty() ? std::string() : m_key + ": ") + message);
 }
@@ -123,7 +128,7 @@ double yaml_value::as_quantity(dimension dim, std::string_view default_unit) con
   } catch (const invalid_input& e) {
     fail_with(e.what());
   }
-  return value;
+  return read_as(value);
 }
 
 vec3 yaml_value::as_vec3(dimension dim, std::string_view default_unit) const {

@@ -38,6 +38,9 @@ class yaml_value {
   std::string position() const { return location().describe(); }
   /// The value as written: a scalar's text, or the node in YAML flow style (shortened).
   std::string written() const;
+  /// Records that this value was read as the number `si` (validate() then names its position
+  /// while the settings still hold it); returns `si`.
+  double read_as(double si) const;
 
   /// Throws invalid_input "<file>:<line>:<column>: <key>: <problem>: expected <expected>".
   [[noreturn]] void fail(const std::string& problem, std::string_view expected) const;

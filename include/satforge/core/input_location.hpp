@@ -1,6 +1,8 @@
 #pragma once
 /// @file input_location.hpp  Where a value came from in an input file, for error messages.
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <string_view>
@@ -29,17 +31,28 @@ struct input_location {
 /// Python have an empty map: their messages name the fallback position (the case, or nothing).
 class input_locations {
  public:
-  /// One recorded key: its position (input_location::key is the dotted key) and its value as
-  /// written in the file (a scalar's text, or a map or list in flow style, shortened).
+  /// One recorded key: its position (input_location::key is the dotted key), its value as
+  /// written in the file (a scalar's text, or a map or list in flow style, shortened) and, for a
+  /// number, the SI value read from it.
   struct entry {
     input_location where;
     std::string written;
+    double value = std::numeric_limits<double>::quiet_NaN();  ///< SI; NaN: not read as a number
+
+    /// Whether the number read from the file is `si` (within 1e-12, for values converted back,
+    /// e.g. an irradiance from a pressure): false once the settings were changed after loading.
+    bool holds(double si) const { return std::abs(value - si) <= 1e-12 * std::abs(si); }
   };
 
   /// Records `where.key` (a key read twice keeps its first position).
   void record(input_location where, std::string written) {
     std::string key = where.key;
     m_entries.emplace(std::move(key), entry{std::move(where), std::move(written)});
+  }
+  /// Records that `key` was read as the number `si` (SI units).
+  void read_as(std::string_view key, double si) {
+    const auto it = m_entries.find(key);
+    if (it != m_entries.end()) it->second.value = si;
   }
   /// The entry of `key`, or nullptr when the reader did not record it.
   const entry* find(std::string_view key) const {

@@ -163,6 +163,12 @@ TEST_CASE("case loader: the location map, read once and check once", "[io][case]
   code.orbit.where = input_location{};
   CHECK_THROWS_WITH(code.validate(), "<input>: orbit.circular.inclination: value 200 deg is out of range: expected an "
                                      "angle in [0, 180] deg");
+  // Settings changed after loading (as Python or C++ may): the file's text no longer stands for
+  // the value, so the message names the section (orbit.circular at 4:3) and the value itself.
+  case_settings edited = s;
+  edited.orbit.inclination = 190.0 * satforge::deg;
+  CHECK_THROWS_WITH(edited.validate(), "x.yaml:4:13: orbit.circular.inclination: value 190 deg is out of range: "
+                                       "expected an angle in [0, 180] deg");
 }
 
 TEST_CASE("case errors moved from the reader to validate() keep the reader's messages", "[io][case][locations][errors]") {
