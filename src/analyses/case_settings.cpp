@@ -253,7 +253,9 @@ bool is_default(const spacecraft_settings& sc) {
 /// Rules between the propagator and the rest of the case.
 void validate_propagator_fit(const case_settings& c) {
   const propagation_settings& p = c.propagation;
-  if (p.propagator != propagator_kind::numerical) {
+  bool force_model = false;  // an analysis builds the force model itself (the averaged lifetime)
+  for (const analysis_settings& a : c.analyses) force_model = force_model || analysis_info_of(a.parameters).uses_force_model;
+  if (p.propagator != propagator_kind::numerical && !force_model) {
     // Settings built in code cannot say whether a section was given: anything but the defaults
     // counts as given (the case loader checks the sections themselves, at their position).
     const std::string but =

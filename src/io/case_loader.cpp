@@ -44,26 +44,32 @@ void case_reader::read(const yaml_value& root) {
   // propagator (its cannonball keys still only with numerical; read_spacecraft checks them).
   m_torques = lists_analysis_where(top.find("analyses"), &analysis_info::uses_spacecraft_model);
   m_space_weather_analysis = lists_analysis_where(top.find("analyses"), &analysis_info::reads_f107_ap);
+  // The averaged lifetime builds the force model itself: spacecraft and forces with any propagator.
+  m_force_model = lists_analysis_where(top.find("analyses"), &analysis_info::uses_force_model);
   struct numerical_section {
     std::string_view name, what, or_else;
     bool used_otherwise;  ///< another use allows the section with any propagator
   };
+  const std::string spacecraft_users = analyses_where(&analysis_info::uses_spacecraft_model) + " or " +
+                                       analyses_where(&analysis_info::uses_force_model);
+  const std::string forces_users = ", or an analysis that uses them: " + analyses_where(&analysis_info::uses_force_model);
+  const std::string spacecraft_else = ", or an analysis that uses it: " + spacecraft_users;
   for (const numerical_section& s :
-       {numerical_section{"spacecraft", "spacecraft properties are",
-                          ", or an analysis that uses it: disturbance_torques or actuator_sizing", m_torques},
-        numerical_section{"forces", "forces are", "", false}}) {
+       {numerical_section{"spacecraft", "spacecraft properties are", spacecraft_else, m_torques || m_force_model},
+        numerical_section{"forces", "forces are", forces_users, m_force_model}}) {
     if (auto given = top.find(s.name); given && !numerical && !s.used_otherwise) {
       given->fail(std::string(s.what) + " used only by propagator: numerical, but " + propagator_text(),
                   "propagation.propagator: numerical (or no " + std::string(s.name) + " section)" +
                       std::string(s.or_else));
     }
   }
-  m_notes = numerical || m_torques;
+  const bool force_model = numerical || m_force_model;
+  m_notes = force_model || m_torques;
   read_spacecraft(top.find("spacecraft"));
-  m_notes = numerical;
+  m_notes = force_model;
   read_forces(top.find("forces"));
   // The environment's defaults are recorded when something uses it (drag, the torque analyses).
-  m_notes = (numerical && m_out.forces.drag.enabled) || m_torques;
+  m_notes = (force_model && m_out.forces.drag.enabled) || m_torques;
   read_environment(top.find("environment"));
   m_notes = true;
   read_analyses(top.require("analyses", "a list of analyses, e.g. 'analyses: [propagate]'"));

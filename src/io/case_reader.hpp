@@ -140,6 +140,9 @@ class case_reader {
   /// environment.space_weather: default | a file path | {file: ..., fallback_to_predictions,
   /// predicted_ap} | {constant: {f107, f107a, ap}} | {monthly_f107: {year: [12 values]}, ap}.
   void read_space_weather(const yaml_value& v);
+  /// environment.space_weather.scenario: percentile | repeat_cycles | {extension, percentile,
+  /// phase_shift, file, monthly_predictions}.
+  void read_scenario_space_weather(const yaml_value& form);
   /// What environment.space_weather may be for atmosphere jb2008.
   static constexpr std::string_view jb2008_space_weather_expected =
       "{jb2008: default}, {jb2008: {solfsmy: <path>, dtcfile: <path>}} (each default or a path relative to the case "
@@ -198,6 +201,7 @@ class case_reader {
   case_settings& m_out;
   bool m_notes = true;            ///< whether note_default records (off for unused sections)
   bool m_torques = false;         ///< the case lists a torque analysis (disturbance_torques, actuator_sizing)
+  bool m_force_model = false;     ///< the case lists an analysis that builds the force model (lifetime)
   bool m_space_weather_analysis = false;  ///< the case lists an analysis reading space weather (atomic_oxygen, debris)
   std::string m_propagator_at;    ///< where propagation.propagator is written ("" when defaulted)
   const yaml_value* m_analysis_item = nullptr;  ///< the analyses[] item being read (for messages)

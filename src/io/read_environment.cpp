@@ -82,13 +82,49 @@ void case_reader::read_environment(const std::optional<yaml_value>& v) {
                        .as_quantity(dimension::length, length_unit);
 }
 
+void case_reader::read_scenario_space_weather(const yaml_value& form) {
+  space_weather_settings& w = m_out.environment.space_weather;
+  w.kind = space_weather_settings::source::scenario;
+  solar_activity_scenario_settings& s = w.scenario;
+  const std::string key = form.key();
+  bool file_given = false;
+  if (!form.node().IsMap()) {
+    s.extension = read_choice(form, solar_activity_extension_names);
+  } else {
+    const yaml_map m = form.as_map({"extension", "percentile", "phase_shift", "file", "monthly_predictions"},
+                                   "a map {extension: percentile | repeat_cycles, percentile: 50, phase_shift: 0 years, "
+                                   "file: default, monthly_predictions: true}");
+    if (auto e = m.find("extension")) s.extension = read_choice(*e, solar_activity_extension_names);
+    if (auto p = m.find("percentile")) {
+      if (s.extension != solar_activity_extension::percentile) {
+        p->fail("value '" + p->written() + "' is given with extension repeat_cycles", "percentile only with extension percentile");
+      }
+      s.percentile = p->as_quantity(dimension::dimensionless, "");
+    }
+    if (auto shift = m.find("phase_shift")) {
+      if (s.extension != solar_activity_extension::repeat_cycles) {
+        shift->fail("value '" + shift->written() + "' is given with extension percentile",
+                    "phase_shift only with extension repeat_cycles");
+      }
+      s.phase_shift_years = shift->as_quantity(dimension::time, "yr") / constants::julian_year;
+    }
+    if (auto file = m.find("file")) {
+      w.file = data_file(file->as_nonempty_text("default or the path of a space-weather file"));
+      file_given = true;
+    }
+    s.use_monthly_predictions = optional_bool(m, key, "monthly_predictions", s.use_monthly_predictions);
+  }
+  if (!file_given) note_default(key + ".file", "default (data/space_weather/SW-All.csv)");
+}
+
 void case_reader::read_space_weather(const yaml_value& v) {
   space_weather_settings& w = m_out.environment.space_weather;
   using source = space_weather_settings::source;
   const std::string expected =
       "default, the path of a space-weather file (SW-All.csv or SpaceWeather-All v1.2 text), {file: <path>, "
       "fallback_to_predictions: true, predicted_ap: 15}, {constant: {f107: 150, f107a: 150, ap: 15}} or "
-      "{monthly_f107: {2005: [12 values], ...}, ap: 15}, or for atmosphere jb2008 " +
+      "{monthly_f107: {2005: [12 values], ...}, ap: 15}, {scenario: percentile | repeat_cycles | {extension, "
+      "percentile, phase_shift, file, monthly_predictions}}, or for atmosphere jb2008 " +
       std::string(jb2008_space_weather_expected);
   if (!v.node().IsMap()) {
     w.kind = source::file;
@@ -96,7 +132,7 @@ void case_reader::read_space_weather(const yaml_value& v) {
     return;
   }
   const yaml_map m = v.as_map({"file", "fallback_to_predictions", "predicted_ap", "constant", "monthly_f107", "ap",
-                               "jb2008"},
+                               "jb2008", "scenario"},
                               expected);
   std::optional<yaml_value> form;
   source kind = source::file;
@@ -141,6 +177,10 @@ void case_reader::read_space_weather(const yaml_value& v) {
       }
       w.predicted_ap = ap->as_quantity(dimension::dimensionless, "");
     }
+    return;
+  }
+  if (kind == source::scenario) {
+    read_scenario_space_weather(*form);
     return;
   }
   if (kind == source::constant) {

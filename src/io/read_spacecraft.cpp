@@ -15,7 +15,7 @@ void case_reader::read_spacecraft(const std::optional<yaml_value>& v) {
                    "panels", "components", "components_inside_body", "residual_dipole"},
                   "a map of spacecraft properties (mass, drag_area, drag_coefficient, srp_area, "
                   "reflectivity_coefficient; body, surface, panels, components, residual_dipole)");
-    if (m_out.propagation.propagator != propagator_kind::numerical) {
+    if (m_out.propagation.propagator != propagator_kind::numerical && !m_force_model) {
       for (std::string_view name : {"drag_area", "srp_area", "reflectivity_coefficient"}) {
         if (auto given = m->find(name)) {
           given->fail("value '" + given->written() + "' is a cannonball property used only by propagator: numerical, but " +

@@ -26,6 +26,9 @@ struct analysis_info {
   bool uses_orbit = false;             ///< reads the case's trajectory
   bool uses_spacecraft_model = false;  ///< needs the spacecraft geometry and mass model (torque analyses)
   bool reads_f107_ap = false;          ///< reads F10.7 and Ap (a CSSI space-weather source)
+  /// builds the case's force model itself (spacecraft, forces, environment: the averaged
+  /// lifetime), so those sections go with any propagator
+  bool uses_force_model = false;
 };
 
 /// The registry entry of the analysis whose settings type is `Settings`: `static constexpr

@@ -14,7 +14,7 @@ namespace satforge {
 
 template <>
 struct analysis_entry<lifetime_analysis_settings> {
-  static constexpr analysis_info info{"lifetime", true};
+  static constexpr analysis_info info{"lifetime", true, false, false, true};
   static void validate(const lifetime_analysis_settings& s, const analysis_check& check);
   static report_section run(const lifetime_analysis_settings& s, analysis_context& context);
   /// numerical, both: the history's days up to the cap.

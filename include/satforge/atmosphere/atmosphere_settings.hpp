@@ -94,12 +94,13 @@ struct space_weather_settings {
 };
 
 /// The one name table of the space-weather sources, as a case's environment.space_weather map
-/// names them ({file: ...}, {constant: ...}, {monthly_f107: ...}, {jb2008: ...}).
-inline constexpr name_table<space_weather_settings::source, 4> space_weather_source_names{
+/// names them ({file: ...}, {constant: ...}, {monthly_f107: ...}, {jb2008: ...}, {scenario: ...}).
+inline constexpr name_table<space_weather_settings::source, 5> space_weather_source_names{
     {{{space_weather_settings::source::file, "file"},
       {space_weather_settings::source::constant, "constant"},
       {space_weather_settings::source::monthly_table, "monthly_f107"},
-      {space_weather_settings::source::jb2008, "jb2008"}}},
+      {space_weather_settings::source::jb2008, "jb2008"},
+      {space_weather_settings::source::scenario, "scenario"}}},
     "a space-weather source"};
 
 /// Which atmosphere model and its own parameters.

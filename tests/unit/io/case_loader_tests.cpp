@@ -589,10 +589,10 @@ TEST_CASE("case loader errors: numerical settings with another propagator", "[io
   CHECK(error_of(with_orbit(good_keplerian, "propagation: {propagator: kepler}\nforces: {drag: true}\n"
                                             "analyses: [propagate]\n")) ==
         "x.yaml:6:9: forces: forces are used only by propagator: numerical, but propagation.propagator is kepler (at "
-        "x.yaml:5:27): expected propagation.propagator: numerical (or no forces section)");
+        "x.yaml:5:27): expected propagation.propagator: numerical (or no forces section), or an analysis that uses them: lifetime");
   CHECK(error_of(with_orbit(good_keplerian, "forces:\n  drag: true\nanalyses: [propagate]\n")) ==
         "x.yaml:5:1: forces: forces are used only by propagator: numerical, but propagation.propagator is kepler (the "
-        "default): expected propagation.propagator: numerical (or no forces section)");
+        "default): expected propagation.propagator: numerical (or no forces section), or an analysis that uses them: lifetime");
   CHECK_THAT(error_of(with_orbit(good_keplerian, "spacecraft: {mass: 5}\npropagation: {propagator: j2_secular}\n"
                                                  "analyses: [propagate]\n")),
              StartsWith("x.yaml:5:13: spacecraft: spacecraft properties are used only by propagator: numerical, but "
