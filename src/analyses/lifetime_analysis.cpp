@@ -55,6 +55,22 @@ std::string years_text(double seconds) {
   return text;
 }
 
+/// The case's indices with each day's 3-hourly ap replaced by its daily Ap: a decades-long averaged
+/// run steps over days, and the 3-hour structure (which averages out over the day its nodes span)
+/// would force sub-day steps.
+class daily_ap_space_weather final : public space_weather_provider {
+ public:
+  explicit daily_ap_space_weather(std::shared_ptr<const space_weather_provider> source) : m_source(std::move(source)) {}
+  space_weather_day day(int mjd) const override {
+    space_weather_day d = m_source->day(mjd);
+    d.ap.fill(d.ap_daily);
+    return d;
+  }
+
+ private:
+  std::shared_ptr<const space_weather_provider> m_source;
+};
+
 /// The mean (Brouwer-Lyddane) elements of the case's initial state as averaged elements.
 averaged_elements initial_mean_elements(const case_settings& c) {
   return averaged_elements::from_keplerian(mean_as_keplerian(cartesian_to_brouwer_mean(initial_state_gcrf(c.orbit, c.start))));
@@ -67,13 +83,13 @@ struct lifetime_run {
   report_table history;
 };
 
-/// Density [kg/m^3] at the perigee of mean elements at `at`.
-double perigee_density(const shared_atmosphere& air, const averaged_elements& x, const epoch& at, const eop_table& eop,
-                       double gm) {
+/// Density [kg/m^3] at the perigee of mean elements at `at` (zero EOP, as the averaged run: a
+/// report value, decades beyond any EOP table).
+double perigee_density(const shared_atmosphere& air, const averaged_elements& x, const epoch& at, double gm) {
   const auto perigee = keplerian_elements::from_semi_major_axis(x.semi_major_axis, x.eccentricity(), x.inclination(),
                                                                 x.raan(), x.argument_of_periapsis(), 0.0);
   const vec3 r = keplerian_to_cartesian(perigee, gm).r;
-  return air.density(at, gcrf_to_itrf_matrix(at, eop.at_or_zero(at)) * r);
+  return air.density(at, gcrf_to_itrf_matrix(at) * r);
 }
 
 /// The columns of a history table; with the indices when the atmosphere reads them.
@@ -115,7 +131,7 @@ class history_writer {
     row.emplace_back(at.to_iso8601(time_scale::utc, 0));
     for (const double value : {x.semi_major_axis / km, (x.perigee_radius() - constants::wgs84_a) / km,
                                (x.apogee_radius() - constants::wgs84_a) / km, x.eccentricity(), x.inclination() / deg,
-                               perigee_density(m_air, x, at, m_context.eop(), c.orbit.gm)}) {
+                               perigee_density(m_air, x, at, c.orbit.gm)}) {
       row.emplace_back(value);
     }
     if (m_indices) {
@@ -137,11 +153,17 @@ class history_writer {
 
 lifetime_run run_averaged(const lifetime_analysis_settings& s, analysis_context& context, report_section& section) {
   const case_settings& c = context.settings();
-  const built_force_model model = make_force_model(c.forces, c.spacecraft, c.environment.atmosphere, c.environment.space_weather);
+  std::shared_ptr<const space_weather_provider> indices;
+  if (atmosphere_uses_space_weather(c.environment.atmosphere.model)) {
+    indices = std::make_shared<const daily_ap_space_weather>(make_space_weather(c.environment.space_weather));
+  }
+  const built_force_model model =
+      make_force_model(c.forces, c.spacecraft, c.environment.atmosphere, c.environment.space_weather, indices);
   averaged_propagator_settings settings;
   settings.quadrature_points = s.quadrature_points;
   settings.stop_perigee_altitude = s.stop_altitude;
-  averaged_propagator propagator(model.forces, model.central_gm, settings, make_environment(context.eop(), c.forces.ephemeris));
+  // Zero EOP: decades beyond any EOP table; UT1-UTC < 1 s moves a node's longitude by < 0.005 deg.
+  averaged_propagator propagator(model.forces, model.central_gm, settings, make_environment(eop_table{}, c.forces.ephemeris));
   const double cap = lifetime_cap(s, c);
   const averaged_propagation_result r =
       propagator.propagate(c.start, initial_mean_elements(c), c.spacecraft.mass, output_grid(cap, history_step(s)));
@@ -152,8 +174,9 @@ lifetime_run run_averaged(const lifetime_analysis_settings& s, analysis_context&
   section.notes.push_back("Averaged: Brouwer-Lyddane mean elements of the initial state, Gauss's equations averaged over "
                           "the mean orbit (" + std::to_string(s.quadrature_points) +
                           " nodes, spread over a sidereal day) for the case's force model; first order, no J2^2 "
-                          "secular terms; re-entry when the mean perigee is " + rules::number_text(s.stop_altitude / km) +
-                          " km above the equatorial radius (6378.137 km).");
+                          "secular terms; each day's Ap for its 3-hourly ap; zero EOP; re-entry when the mean perigee "
+                          "is " + rules::number_text(s.stop_altitude / km) + " km above the equatorial radius "
+                          "(6378.137 km).");
   for (const std::string& line : model.description) section.notes.push_back("Force model: " + line + ".");
   return {r.reentered, r.final_time, history.take()};
 }

@@ -174,8 +174,8 @@ double solar_cycle_record::ap_percentile(double phase, double percentile) const 
   return percentile_curve(percentile).ap_at(phase);
 }
 
-solar_activity_scenario::solar_activity_scenario(space_weather_table table, solar_activity_scenario_settings settings)
-    : m_table(std::move(table)), m_settings(settings), m_record(m_table) {
+solar_activity_scenario::solar_activity_scenario(space_weather_table records, solar_activity_scenario_settings settings)
+    : m_file(std::move(records)), m_settings(settings), m_record(m_file.table()) {
   if (!(m_settings.percentile >= 0.0 && m_settings.percentile <= 100.0)) {
     throw invalid_input("solar-activity scenario: percentile " + std::to_string(m_settings.percentile) +
                         ": expected a value in [0, 100], e.g. 5, 50 or 95");
@@ -185,9 +185,9 @@ solar_activity_scenario::solar_activity_scenario(space_weather_table table, sola
   if (!std::isfinite(m_settings.phase_shift_years)) {
     throw invalid_input("solar-activity scenario: phase_shift_years is not finite: expected a number of years");
   }
-  m_extension_start = m_table.daily().back().mjd + 1;
-  if (m_settings.use_monthly_predictions && !m_table.monthly().empty()) {
-    const space_weather_record& last = m_table.monthly().back();
+  m_extension_start = table().daily().back().mjd + 1;
+  if (m_settings.use_monthly_predictions && !table().monthly().empty()) {
+    const space_weather_record& last = table().monthly().back();
     const int next_year = last.month == 12 ? last.year + 1 : last.year;
     const int next_month = last.month == 12 ? 1 : last.month + 1;
     m_extension_start = static_cast<int>(std::lround(epoch::from_calendar(next_year, next_month, 1, 0, 0, 0.0).to_mjd(time_scale::utc)));
@@ -198,10 +198,10 @@ space_weather_day solar_activity_scenario::day(int mjd) const {
   if (mjd >= m_extension_start) {
     return m_settings.extension == solar_activity_extension::percentile ? percentile_day(mjd) : repeated_day(mjd);
   }
-  if (mjd > m_table.daily().back().mjd) {
+  if (mjd > table().daily().back().mjd) {
     // Between the daily rows and the extension: the file's monthly prediction of F10.7, with the
     // median cycle's Ap (the file's monthly rows carry none).
-    const space_weather_record* r = m_table.find_monthly(mjd);
+    const space_weather_record* r = table().find_monthly(mjd);
     if (r == nullptr) return percentile_day(mjd);  // a gap between the daily rows and the first month
     space_weather_day d;
     d.type = space_weather_data_type::monthly_predicted;
@@ -211,7 +211,7 @@ space_weather_day solar_activity_scenario::day(int mjd) const {
     d.ap.fill(d.ap_daily);
     return d;
   }
-  return space_weather_file(m_table).day(mjd);  // the file's own rows; days before it throw
+  return m_file.day(mjd);  // the file's own rows; days before it throw
 }
 
 space_weather_day solar_activity_scenario::percentile_day(int mjd) const {
@@ -233,9 +233,9 @@ space_weather_day solar_activity_scenario::repeated_day(int mjd) const {
   const long shift = std::lround(m_settings.phase_shift_years * 365.25);
   const long offset = ((static_cast<long>(mjd) - m_record.last_minimum_mjd() + shift) % span + span) % span;
   const int source_day = first + static_cast<int>(offset);
-  const space_weather_record* r = m_table.find_daily(source_day);
+  const space_weather_record* r = table().find_daily(source_day);
   if (r == nullptr || !std::isfinite(r->f107_adj) || !std::isfinite(r->f107_adj_center81) || !std::isfinite(r->ap_daily)) {
-    throw invalid_input("solar-activity scenario: the replayed day " + date_of(source_day) + " of " + m_table.source() +
+    throw invalid_input("solar-activity scenario: the replayed day " + date_of(source_day) + " of " + table().source() +
                         " (for " + date_of(mjd) + ") has no complete observed indices");
   }
   space_weather_day d;
@@ -249,9 +249,9 @@ space_weather_day solar_activity_scenario::repeated_day(int mjd) const {
 
 std::string solar_activity_scenario::describe() const {
   const int complete = static_cast<int>(m_record.cycles().size());
-  std::string s = "observed and daily-predicted indices of " + m_table.source() + " to " +
-                  date_of(m_table.daily().back().mjd);
-  if (m_settings.use_monthly_predictions && !m_table.monthly().empty()) {
+  std::string s = "observed and daily-predicted indices of " + table().source() + " to " +
+                  date_of(table().daily().back().mjd);
+  if (m_settings.use_monthly_predictions && !table().monthly().empty()) {
     s += ", its monthly F10.7 predictions (Ap of the 50 % cycle) to " + date_of(m_extension_start - 1);
   }
   char length[32];

@@ -17,7 +17,7 @@ SNAKE = re.compile(r"[a-z][a-z0-9]*(_[a-z0-9]+)*")
 GOLDENS = sorted(glob.glob(str(SOURCE / "tests" / "golden" / "*.summary.json")))
 # The analysis names a case file may list (cases/README.md, "Analyses"): the section ids.
 ANALYSES = {"propagate", "disturbance_torques", "actuator_sizing", "design_sso", "design_rgt", "design_frozen",
-            "design_walker", "atomic_oxygen", "meteoroids", "debris", "impacts"}
+            "design_walker", "atomic_oxygen", "meteoroids", "debris", "impacts", "lifetime"}
 
 
 def repeated(ids):

@@ -83,7 +83,8 @@ class solar_activity_scenario final : public space_weather_provider {
  private:
   space_weather_day percentile_day(int mjd) const;
   space_weather_day repeated_day(int mjd) const;
-  space_weather_table m_table;
+  const space_weather_table& table() const { return m_file.table(); }
+  space_weather_file m_file;  ///< the file's own rows (holds the table)
   solar_activity_scenario_settings m_settings;
   solar_cycle_record m_record;
   solar_cycle_record::curve m_percentile;  ///< the settings' percentile cycle
