@@ -229,15 +229,8 @@ void run_monte_carlo(const lifetime_analysis_settings& s, analysis_context& cont
   }
   nominal.start = c.start;
   nominal.mean = initial_mean_elements(c);
-  nominal.eop = context.eop();
-  lifetime_dispersions d;
-  d.drag_coefficient = o.drag_coefficient;
-  d.drag_area = o.drag_area;
-  d.mass = o.mass;
-  d.semi_major_axis = o.semi_major_axis;
-  d.eccentricity = o.eccentricity;
-  d.percentile_low = o.percentile_low;
-  d.percentile_high = o.percentile_high;
+  // nominal.eop stays empty: zero EOP, as the averaged run (decades past any EOP table)
+  const lifetime_dispersions& d = o.dispersions;
   lifetime_monte_carlo_settings settings;
   settings.samples = o.samples;
   settings.seed = o.seed;
@@ -277,12 +270,12 @@ void run_monte_carlo(const lifetime_analysis_settings& s, analysis_context& cont
   }
   section.tables.push_back(std::move(t));
   section.notes.push_back("Monte Carlo: " + std::to_string(o.samples) + " averaged runs, seed " + std::to_string(o.seed) +
-                          "; 1-sigma Cd " + rules::number_text(100.0 * o.drag_coefficient) + " %, area " +
-                          rules::number_text(100.0 * o.drag_area) + " %, mass " + rules::number_text(100.0 * o.mass) +
-                          " %, a " + rules::number_text(o.semi_major_axis / km) + " km, e " +
-                          rules::number_text(o.eccentricity) + " (Gaussian, truncated at 3 sigma); solar-activity "
-                          "percentile uniform in [" + rules::number_text(o.percentile_low) + ", " +
-                          rules::number_text(o.percentile_high) + "]. A sample without re-entry counts as the cap.");
+                          "; 1-sigma Cd " + rules::number_text(100.0 * d.drag_coefficient) + " %, area " +
+                          rules::number_text(100.0 * d.drag_area) + " %, mass " + rules::number_text(100.0 * d.mass) +
+                          " %, a " + rules::number_text(d.semi_major_axis / km) + " km, e " +
+                          rules::number_text(d.eccentricity) + " (Gaussian, truncated at 3 sigma); solar-activity "
+                          "percentile uniform in [" + rules::number_text(d.percentile_low) + ", " +
+                          rules::number_text(d.percentile_high) + "]. A sample without re-entry counts as the cap.");
 }
 
 /// The outcome of one lifetime: re-entry epoch and lifetime, the verdict and its margin; `label`
@@ -346,21 +339,21 @@ void analysis_entry<lifetime_analysis_settings>::validate(const lifetime_analysi
       fail(check.where, k, "(given)", "needs the averaged method", "method: averaged or both with a Monte Carlo");
     }
     settings_checks::check(check.where, k + ".samples", mc.samples, samples_range);
-    settings_checks::check(check.where, k + ".drag_coefficient", mc.drag_coefficient, relative_sigma_range);
-    settings_checks::check(check.where, k + ".drag_area", mc.drag_area, relative_sigma_range);
-    settings_checks::check(check.where, k + ".mass", mc.mass, relative_sigma_range);
-    settings_checks::check(check.where, k + ".semi_major_axis", mc.semi_major_axis, sigma_length_range);
-    settings_checks::check(check.where, k + ".eccentricity", mc.eccentricity, sigma_eccentricity_range);
-    settings_checks::check(check.where, k + ".percentile[0]", mc.percentile_low, percentile_range);
-    settings_checks::check(check.where, k + ".percentile[1]", mc.percentile_high, percentile_range);
-    if (mc.percentile_low > mc.percentile_high) {
-      fail(check.where, k + ".percentile", "[" + rules::number_text(mc.percentile_low) + ", " +
-           rules::number_text(mc.percentile_high) + "]", "is not ordered", "[low, high] with low <= high, e.g. [5, 95]");
+    settings_checks::check(check.where, k + ".drag_coefficient", mc.dispersions.drag_coefficient, relative_sigma_range);
+    settings_checks::check(check.where, k + ".drag_area", mc.dispersions.drag_area, relative_sigma_range);
+    settings_checks::check(check.where, k + ".mass", mc.dispersions.mass, relative_sigma_range);
+    settings_checks::check(check.where, k + ".semi_major_axis", mc.dispersions.semi_major_axis, sigma_length_range);
+    settings_checks::check(check.where, k + ".eccentricity", mc.dispersions.eccentricity, sigma_eccentricity_range);
+    settings_checks::check(check.where, k + ".percentile[0]", mc.dispersions.percentile_low, percentile_range);
+    settings_checks::check(check.where, k + ".percentile[1]", mc.dispersions.percentile_high, percentile_range);
+    if (mc.dispersions.percentile_low > mc.dispersions.percentile_high) {
+      fail(check.where, k + ".percentile", "[" + rules::number_text(mc.dispersions.percentile_low) + ", " +
+           rules::number_text(mc.dispersions.percentile_high) + "]", "is not ordered", "[low, high] with low <= high, e.g. [5, 95]");
     }
     const bool scenario = c.environment.space_weather.kind == space_weather_settings::source::scenario;
-    if (!scenario && mc.percentile_low != mc.percentile_high) {
-      fail(check.where, k + ".percentile", "[" + rules::number_text(mc.percentile_low) + ", " +
-           rules::number_text(mc.percentile_high) + "]", "needs a solar-activity scenario",
+    if (!scenario && mc.dispersions.percentile_low != mc.dispersions.percentile_high) {
+      fail(check.where, k + ".percentile", "[" + rules::number_text(mc.dispersions.percentile_low) + ", " +
+           rules::number_text(mc.dispersions.percentile_high) + "]", "needs a solar-activity scenario",
            "environment.space_weather: {scenario: ...} to disperse the solar activity");
     }
   }

@@ -46,18 +46,19 @@ lifetime_analysis_settings case_reader::read_lifetime(const std::optional<yaml_v
     lifetime_monte_carlo_options& o = s.monte_carlo;
     o.samples = read_integer(c.require("samples", "the number of runs, e.g. 1000"), "an integer, e.g. 1000");
     if (auto seed = c.find("seed")) o.seed = static_cast<unsigned long long>(read_integer(*seed, "an integer >= 0, e.g. 1"));
-    for (const auto& [name, value] : {std::pair<std::string_view, double*>{"drag_coefficient", &o.drag_coefficient},
-                                      {"drag_area", &o.drag_area},
-                                      {"mass", &o.mass},
-                                      {"eccentricity", &o.eccentricity}}) {
+    lifetime_dispersions& d = o.dispersions;
+    for (const auto& [name, value] : {std::pair<std::string_view, double*>{"drag_coefficient", &d.drag_coefficient},
+                                      {"drag_area", &d.drag_area},
+                                      {"mass", &d.mass},
+                                      {"eccentricity", &d.eccentricity}}) {
       if (auto given = c.find(name)) *value = given->as_quantity(dimension::dimensionless, "");
     }
-    if (auto a = c.find("semi_major_axis")) o.semi_major_axis = a->as_quantity(dimension::length, "km");
+    if (auto a = c.find("semi_major_axis")) d.semi_major_axis = a->as_quantity(dimension::length, "km");
     if (auto p = c.find("percentile")) {
       const std::vector<yaml_value> range = p->as_list("a list [low, high] of percentiles, e.g. [5, 95]");
       if (range.size() != 2) p->fail("value '" + p->written() + "' is not two percentiles", "[low, high], e.g. [5, 95]");
-      o.percentile_low = range[0].as_quantity(dimension::dimensionless, "");
-      o.percentile_high = range[1].as_quantity(dimension::dimensionless, "");
+      d.percentile_low = range[0].as_quantity(dimension::dimensionless, "");
+      d.percentile_high = range[1].as_quantity(dimension::dimensionless, "");
     }
   }
   return s;

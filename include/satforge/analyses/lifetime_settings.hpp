@@ -4,6 +4,7 @@
 /// trajectory, or both, and whether the re-entry meets a disposal rule.
 #include "satforge/core/name_table.hpp"
 #include "satforge/core/constants.hpp"
+#include "satforge/operations/lifetime_dispersions.hpp"
 
 namespace satforge {
 
@@ -24,14 +25,7 @@ inline constexpr name_table<lifetime_method, 3> lifetime_method_names{
 struct lifetime_monte_carlo_options {
   int samples = 0;
   unsigned long long seed = 1;
-  double drag_coefficient = 0.0;  ///< relative 1-sigma [-]
-  double drag_area = 0.0;         ///< relative 1-sigma [-]
-  double mass = 0.0;              ///< relative 1-sigma [-]
-  double semi_major_axis = 0.0;   ///< 1-sigma of the initial mean a [m]
-  double eccentricity = 0.0;      ///< 1-sigma of the initial mean e [-]
-  /// With environment.space_weather: {scenario: ...}: the percentile uniform in [low, high].
-  double percentile_low = 50.0;
-  double percentile_high = 50.0;
+  lifetime_dispersions dispersions;  ///< the percentile range needs environment.space_weather: {scenario: ...}
 };
 
 /// The `lifetime` analysis.

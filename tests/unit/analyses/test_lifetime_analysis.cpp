@@ -8,6 +8,7 @@
 #include "report_lookup.hpp"
 #include "satforge/analyses/run_case.hpp"
 #include "satforge/core/errors.hpp"
+#include "satforge/core/quantile.hpp"
 #include "satforge/io/case_loader.hpp"
 
 using namespace satforge;
@@ -78,6 +79,27 @@ TEST_CASE("lifetime analysis: averaged and numerical re-entry of one case, and t
   const report_section capped = run_case(load_case_text(decay_case("{max_duration: 10 days}"), "x.yaml")).sections.front();
   CHECK(text(capped, "lifetime") == "more than 0.02738 years (no re-entry within the cap)");
   CHECK(text(capped, "compliance") == "does not comply with the 25-year rule");
+}
+
+TEST_CASE("lifetime analysis: a Monte Carlo of the averaged lifetime", "[analyses][lifetime]") {
+  const report_section s =
+      run_case(load_case_text(decay_case("{monte_carlo: {samples: 8, drag_coefficient: 0.1, seed: 3}}"), "x.yaml"))
+          .sections.front();
+  const report_table& samples = table(s, "lifetime_monte_carlo");
+  REQUIRE(samples.rows.size() == 8);
+  std::vector<double> lifetimes;
+  for (std::size_t k = 0; k < samples.rows.size(); ++k) {
+    lifetimes.push_back(cell(samples, k, "lifetime"));
+    // only Cd is dispersed: lifetime x Cd is the nominal's (the 1/B law, test_lifetime_monte_carlo.cpp)
+    CHECK(cell(samples, k, "lifetime") * cell(samples, k, "drag coefficient") ==
+          Approx(number(s, "lifetime") * 2.2).epsilon(1e-3));
+  }
+  CHECK(number(s, "Monte Carlo: median lifetime") == Approx(quantile(lifetimes, 0.5)).epsilon(1e-12));
+  CHECK(number(s, "Monte Carlo: 5 % lifetime") == Approx(quantile(lifetimes, 0.05)).epsilon(1e-12));
+  CHECK(number(s, "Monte Carlo: re-entered within the cap") == 8.0);
+  CHECK(number(s, "Monte Carlo: complying") == 100.0);
+  CHECK_THAT(error_of(decay_case("{monte_carlo: {samples: 8, percentile: [5, 95]}}")),
+             Contains("analyses[0].lifetime.monte_carlo.percentile: value [5, 95] needs a solar-activity scenario"));
 }
 
 TEST_CASE("lifetime analysis: input errors name the key, the value and what is expected", "[analyses][lifetime]") {
