@@ -3,6 +3,8 @@
 // and a user gravity file against the shipped model.
 #include <catch2/catch.hpp>
 
+#include "report_lookup.hpp"
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -13,35 +15,12 @@
 #include "satforge/io/case_loader.hpp"
 
 using namespace satforge;
+using namespace satforge::test;
 using Catch::Matchers::Contains;
 
 namespace {
 
 const std::string cases = std::string(SATFORGE_TEST_DATA_DIR) + "/cases/";
-
-const report_table& table(const report_section& s, const std::string& name) {
-  for (const report_table& t : s.tables)
-    if (t.name == name) return t;
-  FAIL("no table " << name);
-  throw;
-}
-
-const report_value& scalar(const report_section& s, const std::string& name) {
-  for (const report_scalar& v : s.scalars)
-    if (v.name == name) return v.value;
-  FAIL("no scalar " << name);
-  throw;
-}
-
-double number(const report_section& s, const std::string& name) { return std::get<double>(scalar(s, name)); }
-
-/// Column `name` of `t`'s row `row` as a number.
-double cell(const report_table& t, std::size_t row, const std::string& name) {
-  for (std::size_t i = 0; i < t.columns.size(); ++i)
-    if (t.columns[i].name == name) return std::get<double>(t.rows[row][i]);
-  FAIL("no column " << name);
-  throw;
-}
 
 /// The times [s] of the rows of the events table named `event`.
 std::vector<double> times_of(const report_table& events, const std::string& event) {

@@ -1,6 +1,8 @@
 // The analyses layer: initial states from every orbit form, and the propagate analysis.
 #include <catch2/catch.hpp>
 
+#include "report_lookup.hpp"
+
 #include <cmath>
 
 #include "satforge/analyses/initial_state.hpp"
@@ -9,6 +11,7 @@
 #include "satforge/core/math.hpp"
 
 using namespace satforge;
+using namespace satforge::test;
 
 namespace {
 case_settings demo_case() {
@@ -27,19 +30,6 @@ case_settings demo_case() {
   return c;
 }
 
-const report_table& table(const report_section& s, const std::string& name) {
-  for (const report_table& t : s.tables)
-    if (t.name == name) return t;
-  FAIL("no table " << name);
-  throw;
-}
-
-double number(const report_section& s, const std::string& name) {
-  for (const report_scalar& v : s.scalars)
-    if (v.name == name) return std::get<double>(v.value);
-  FAIL("no scalar " << name);
-  throw;
-}
 }  // namespace
 
 TEST_CASE("circular orbit settings give r = R + h and the circular speed") {
